@@ -1,0 +1,27 @@
+# A forearm moves along the arm's arc towards the sweeping hand (head-on), stops in the path, later withdraws.
+name: head-on
+description: "hand and forearm come along the arc against the sweeping hand"
+robot: baxter_left
+start: [-0.75, -0.2, 0.0, 0.6, 0.0, 1.1, 0.0]
+goal:  [0.55, -0.2, 0.0, 0.6, 0.0, 1.1, 0.0]
+speed_scale: 0.3
+camera: {position: [1.2, -0.6, 1.3], look_at: [0.5, 0.5, 0.1], rate: 30, noise: true}
+workspace: {min: [-0.3, -0.6, -0.3], max: [1.4, 1.5, 1.1]}
+static:
+  - name: table
+    box: {size: [1.0, 1.7, 0.05], position: [0.75, 0.35, -0.205]}
+  - name: torso
+    box: {size: [0.3, 0.28, 0.9], position: [-0.1, 0.0, 0.25]}
+obstacles:
+  - name: forearm
+    capsule: {radius: 0.045, a: [0.649, 1.008, 0.08], b: [0.446, 0.748, 0.08]}
+    motion:
+      - {t: 0, offset: [0, 1, 0]}
+      - {t: 0.5, offset: [0, 1, 0]}
+      - {t: 1.6, offset: [0, 0, 0]}
+      - {t: 6, offset: [0, 0, 0]}
+      - {t: 7.5, offset: [0, 1, 0]}
+safe_distance: 0.10
+duration: 12
+seed: 1
+expect: {feasible: true, baseline_collides: true}

@@ -1,0 +1,27 @@
+# A hand reaches towards the arm and stops just beyond its reach: the baseline does not collide (control case).
+name: near-miss
+description: "a hand reaches close to the sweep but stays outside it"
+robot: baxter_left
+start: [-0.75, -0.2, 0.0, 0.6, 0.0, 1.1, 0.0]
+goal:  [0.55, -0.2, 0.0, 0.6, 0.0, 1.1, 0.0]
+speed_scale: 0.3
+camera: {position: [1.2, -0.6, 1.3], look_at: [0.5, 0.5, 0.1], rate: 30, noise: true}
+workspace: {min: [-0.3, -0.6, -0.3], max: [1.4, 1.5, 1.1]}
+static:
+  - name: table
+    box: {size: [1.0, 1.7, 0.05], position: [0.75, 0.35, -0.205]}
+  - name: torso
+    box: {size: [0.3, 0.28, 0.9], position: [-0.1, 0.0, 0.25]}
+obstacles:
+  - name: hand
+    capsule: {radius: 0.045, a: [1.022, 1.062, 0.1], b: [0.822, 0.895, 0.1]}
+    motion:
+      - {t: 0, offset: [0.536, 0.45, 0]}
+      - {t: 0.3, offset: [0.536, 0.45, 0]}
+      - {t: 1.3, offset: [0, 0, 0]}
+      - {t: 5, offset: [0, 0, 0]}
+      - {t: 6.5, offset: [1.072, 0.9, 0]}
+safe_distance: 0.10
+duration: 10
+seed: 1
+expect: {feasible: true, baseline_collides: false}

@@ -1,0 +1,46 @@
+// The policies built into veer. The avoidance controller's adapter is added to kPolicies here (see policy.hpp).
+#include <algorithm>
+#include <array>
+
+#include "veer/sim/follow_path_policy.hpp"
+#include "veer/sim/policy.hpp"
+
+namespace veer::sim {
+namespace {
+
+std::unique_ptr<Policy> make_follow_path(const Scenario& /*scenario*/) { return std::make_unique<FollowPathPolicy>(); }
+
+constexpr std::array kPolicies = {
+    PolicyInfo{"none", "no avoidance: follows the global path whatever the camera sees (baseline)", false,
+               &make_follow_path},
+};
+
+}  // namespace
+
+const char* action_name(Action action) {
+  switch (action) {
+    case Action::kFollow:
+      return "follow";
+    case Action::kNewPath:
+      return "replan";
+    case Action::kScaleSpeed:
+      return "slow";
+    case Action::kStop:
+      return "stop";
+  }
+  return "stop";
+}
+
+std::span<const PolicyInfo> policies() { return kPolicies; }
+
+const PolicyInfo* find_policy(std::string_view name) {
+  const auto it = std::find_if(kPolicies.begin(), kPolicies.end(), [&](const PolicyInfo& p) { return name == p.name; });
+  return it == kPolicies.end() ? nullptr : &*it;
+}
+
+const PolicyInfo* default_policy() {
+  const auto it = std::find_if(kPolicies.begin(), kPolicies.end(), [](const PolicyInfo& p) { return p.avoids; });
+  return it == kPolicies.end() ? nullptr : &*it;
+}
+
+}  // namespace veer::sim

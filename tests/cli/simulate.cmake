@@ -1,0 +1,23 @@
+# veer simulate: closed-loop runs, reports, replays and the scenario suite (quick runs at a low resolution).
+veer_add_cli_test(simulate_help ARGS simulate --help OUTPUT "--policy.*none: no avoidance")
+veer_add_cli_test(simulate_needs_a_controller_or_the_baseline ARGS simulate EXIT 2
+                  OUTPUT "no avoidance controller is built into this veer yet.*--policy none")
+veer_add_cli_test(simulate_baseline_default_demo
+                  ARGS simulate --policy none --resolution 128x106 --duration 3 --report ${CMAKE_BINARY_DIR}/cli_simulate/report.json
+                       --html ${CMAKE_BINARY_DIR}/cli_simulate/replay.html
+                  OUTPUT "crossing-arm: policy none \\(NO AVOIDANCE.*collision: +YES.*report: .*replay: ")
+veer_add_cli_test(simulate_scenario_file
+                  ARGS simulate data/scenarios/near_miss.yaml --policy none --resolution 128x106 --duration 2 --no-timing
+                  OUTPUT "near-miss: policy none.*collision: +none")
+veer_add_cli_test(simulate_bad_scenario ARGS simulate data/scenarios/test/bad_joint_count.yaml --policy none EXIT 2
+                  OUTPUT "veer: error: data/scenarios/test/bad_joint_count.yaml: start: 6 values, need 7")
+veer_add_cli_test(simulate_missing_scenario ARGS simulate no/such.yaml --policy none EXIT 2
+                  OUTPUT "veer: error: no/such.yaml: cannot open file")
+veer_add_cli_test(simulate_unknown_policy ARGS simulate --policy magic EXIT 2 OUTPUT "unknown policy 'magic'")
+veer_add_cli_test(simulate_bad_resolution ARGS simulate --policy none --resolution 12 EXIT 2 OUTPUT "--resolution")
+veer_add_cli_test(simulate_suite_with_html ARGS simulate --policy none --suite data/scenarios --html x.html EXIT 2
+                  OUTPUT "cannot be used with --suite")
+veer_add_cli_test(simulate_suite
+                  ARGS simulate --policy none --suite data/scenarios --resolution 128x106 --duration 1.5
+                       --report ${CMAKE_BINARY_DIR}/cli_simulate/suite.json
+                  OUTPUT "suite data/scenarios, policy none \\(NO AVOIDANCE.*crossing-arm.*two-hands.*report: ")

@@ -1,0 +1,208 @@
+#include "veer/sim/closed_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support/test_data.hpp"
+#include "veer/io/scenario_file.hpp"
+#include "veer/sim/follow_path_policy.hpp"
+
+namespace veer::sim {
+namespace {
+
+// Tests render at a low resolution and simulate a few seconds; the suite uses Kinect V2 resolution.
+RunOptions quick(bool replay = false) {
+  RunOptions o;
+  o.camera_width = 128;
+  o.camera_height = 106;
+  o.record_replay = replay;
+  return o;
+}
+
+Scenario crossing(double duration) {
+  Scenario s = io::read_scenario_file(test::source_file("data/scenarios/crossing.yaml"));
+  s.duration_s = duration;
+  return s;
+}
+
+const PolicyInfo& baseline() { return *find_policy("none"); }
+
+TEST(ClosedLoop, IsDeterministicForTheSameScenarioAndSeed) {
+  const Scenario s = crossing(2.0);
+  const RunResult a = run_closed_loop(s, baseline(), quick(true));
+  const RunResult b = run_closed_loop(s, baseline(), quick(true));
+  const ReportJsonOptions no_timing{.timing = false};
+  EXPECT_EQ(report_json(a.report, no_timing), report_json(b.report, no_timing));
+  EXPECT_EQ(replay_json(s, a.report, a.frames, no_timing), replay_json(s, b.report, b.frames, no_timing));
+  // The wall-clock fields are the only difference the timing option hides.
+  EXPECT_NE(report_json(a.report).find("cycle_ms"), std::string::npos);
+  EXPECT_EQ(report_json(a.report, no_timing).find("cycle_ms"), std::string::npos);
+  // Another seed draws other camera noise, so the perceived hulls differ.
+  Scenario other = s;
+  other.seed = s.seed + 1;
+  const RunResult c = run_closed_loop(other, baseline(), quick(true));
+  EXPECT_NE(replay_json(s, a.report, a.frames, no_timing), replay_json(s, c.report, c.frames, no_timing));
+}
+
+TEST(ClosedLoop, TheBaselineWithoutAvoidanceCollidesInTheCrossingScenario) {
+  const Scenario s = crossing(3.5);
+  const RunResult r = run_closed_loop(s, baseline(), quick(true));
+  EXPECT_EQ(r.report.policy, "none");
+  EXPECT_FALSE(r.report.avoidance);
+  EXPECT_TRUE(r.report.collided);
+  EXPECT_LT(r.report.min_clearance, 0.0);
+  EXPECT_GT(r.report.first_collision_s, 0.5);
+  EXPECT_LT(r.report.first_collision_s, 3.0);
+  EXPECT_EQ(r.report.stops, 0);
+  EXPECT_EQ(r.report.replans, 0);
+  // Frames at 30 Hz over 3.5 s, the first at t = 0.
+  EXPECT_EQ(r.report.frames, 106);
+  EXPECT_EQ(r.frames.size(), 106u);
+  // The pipeline saw the forearm enter: a measured appear latency of a few frames at most.
+  EXPECT_FALSE(std::isnan(r.report.appear_latency_s));
+  EXPECT_LT(r.report.appear_latency_s, 0.5);
+  EXPECT_GT(r.report.max_obstacles, 0);
+  // Some frame shows a perceived hull near the true obstacle, and ground truth per frame matches the report.
+  double min_frame_clearance = INFINITY;
+  for (const auto& f : r.frames) min_frame_clearance = std::min(min_frame_clearance, f.clearance_true);
+  EXPECT_GE(min_frame_clearance, r.report.min_clearance);
+  EXPECT_LT(min_frame_clearance, 0.02);
+}
+
+// A scripted policy: follows, then from `t_stop` on asks for a protective stop.
+class StopAt final : public Policy {
+ public:
+  explicit StopAt(double t) : t_(t) {}
+  Decision step(const PolicyInput& in) override {
+    Decision d;
+    if (in.t_s >= t_ && in.new_frame) stopped_ = true;
+    d.action = stopped_ ? Action::kStop : Action::kFollow;
+    return d;
+  }
+
+ private:
+  double t_;
+  bool stopped_{false};
+};
+
+// Where the arm comes to rest when it brakes at t_apply on the undisturbed path (independent of the loop).
+Eigen::VectorXd rest_after_stop(const Scenario& s, double t_apply) {
+  const planning::JointMotionLimits limits{
+      Eigen::Map<const Eigen::VectorXd>(s.robot.chain.velocity_limits().data(), s.robot.chain.dof()),
+      s.max_acceleration};
+  const planning::TimeParameterization tp(planning::JointPath(s.waypoints), limits, s.speed_scale);
+  const planning::TimeParameterization stop = tp.retimed(t_apply, 0.0);
+  return stop.state_at(stop.end_time()).q;
+}
+
+TEST(ClosedLoop, ExecutesAStopDecisionAtTheFrameItAnswers) {
+  Scenario s = crossing(2.0);
+  StopAt policy(0.5);
+  const RunResult r = run_closed_loop(s, policy, baseline(), quick(true));
+  EXPECT_EQ(r.report.stops, 1);
+  EXPECT_FALSE(r.report.reached_goal);
+  EXPECT_FALSE(r.report.collided);  // the forearm arrives where the arm would have been
+  // The frame captured at 0.5 s (frame 15 of 30 Hz) is the first the stop answers.
+  const Eigen::VectorXd expected = rest_after_stop(s, 0.5);
+  EXPECT_NEAR(r.report.final_goal_distance, (expected - s.goal()).cwiseAbs().maxCoeff(), 1e-12);
+  // With a fixed processing delay the same decision acts 0.1 s later: the arm gets farther.
+  s.delay = {DelayMode::kFixed, 0.1};
+  StopAt late(0.5);
+  const RunResult d = run_closed_loop(s, late, baseline(), quick());
+  const Eigen::VectorXd later = rest_after_stop(s, 0.6);
+  EXPECT_NEAR(d.report.final_goal_distance, (later - s.goal()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT(d.report.final_goal_distance, r.report.final_goal_distance);
+}
+
+// A scripted policy: at the first frame after `t`, sends the arm back to its start with a new path (or, with
+// `wrong_start`, with a path that does not begin at the arm).
+class ReturnHome final : public Policy {
+ public:
+  ReturnHome(double t, Eigen::VectorXd home, bool wrong_start) : t_(t), home_(std::move(home)), wrong_(wrong_start) {}
+  Decision step(const PolicyInput& in) override {
+    Decision d;
+    if (in.t_s >= t_ && in.new_frame && !sent_) {
+      sent_ = true;
+      Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(in.q.data(), static_cast<Eigen::Index>(in.q.size()));
+      if (wrong_) q[0] += 0.1;
+      d.action = Action::kNewPath;
+      d.path = planning::JointPath({q, home_});
+    }
+    return d;
+  }
+
+ private:
+  double t_;
+  Eigen::VectorXd home_;
+  bool wrong_;
+  bool sent_{false};
+};
+
+TEST(ClosedLoop, FollowsANewPathAndRefusesOneThatDoesNotStartAtTheArm) {
+  const Scenario s = crossing(3.0);
+  ReturnHome home(0.5, s.waypoints.front(), false);
+  const RunResult r = run_closed_loop(s, home, baseline(), quick());
+  EXPECT_EQ(r.report.replans, 1);
+  EXPECT_EQ(r.report.rejected_decisions, 0);
+  EXPECT_FALSE(r.report.reached_goal);
+  // Back at the start: as far from the goal as the start is.
+  EXPECT_NEAR(r.report.final_goal_distance, (s.waypoints.front() - s.goal()).cwiseAbs().maxCoeff(), 1e-9);
+
+  ReturnHome wrong(0.5, s.waypoints.front(), true);
+  const RunResult w = run_closed_loop(s, wrong, baseline(), quick());
+  EXPECT_EQ(w.report.replans, 0);
+  EXPECT_EQ(w.report.rejected_decisions, 1);
+  EXPECT_EQ(w.report.stops, 1);  // fail safe: the refused path stops the arm ...
+  EXPECT_GT(w.report.time_stopped_s, 0.0);
+  // ... until the policy says follow again (its next step), when the arm resumes.
+  EXPECT_TRUE(w.report.reached_goal);
+}
+
+// A scene whose obstacle jumps into the workspace at 0.5 s and out again at 1.5 s, away from the arm.
+Scenario jumping_ball(double duration) {
+  Scenario base = crossing(duration);
+  Scenario s = base;
+  s.scene = Scene();
+  for (const auto& st : base.scene.statics()) s.scene.add_static(st.name, st.shape);
+  const Eigen::Vector3d out(0.0, 0.0, 1.5);
+  s.scene.add_obstacle(
+      "ball", {geometry::Sphere{0.08}, Eigen::Isometry3d(Eigen::Translation3d(1.1, 0.9, 0.3)), 0.0},
+      Motion({{0.0, out}, {0.5, out}, {0.5001, Eigen::Vector3d::Zero()}, {1.5, Eigen::Vector3d::Zero()}, {1.5001, out}},
+             "ball"));
+  s.camera.noise = DepthNoise::none();
+  return s;
+}
+
+TEST(ClosedLoop, MeasuresAppearAndClearLatencyOnAScriptedScene) {
+  Scenario s = jumping_ball(2.2);
+  FollowPathPolicy policy;
+  const RunResult r = run_closed_loop(s, policy, baseline(), quick());
+  ASSERT_EQ(r.report.obstacles.size(), 1u);
+  const auto& o = r.report.obstacles[0];
+  ASSERT_EQ(o.appear.size(), 1u);
+  ASSERT_EQ(o.clear.size(), 1u);
+  // Truth is sampled every control step: the first step after the jump.
+  EXPECT_NEAR(o.appear[0].t_true_s, 0.51, 1e-9);
+  EXPECT_NEAR(o.clear[0].t_true_s, 1.51, 1e-9);
+  // Without delay the pipeline shows / drops the ball on the next camera frame: within one frame period plus one
+  // control step (frames are captured at control steps).
+  const double frame = 1.0 / 30.0, step = 0.01;
+  EXPECT_GE(r.report.appear_latency_s, 0.0);
+  EXPECT_LE(r.report.appear_latency_s, frame + step + 1e-9);
+  EXPECT_GE(r.report.clear_latency_s, 0.0);
+  EXPECT_LE(r.report.clear_latency_s, frame + step + 1e-9);
+  EXPECT_EQ(r.report.appear_missed, 0);
+  // A fixed processing delay of 0.05 s adds itself to both latencies, plus up to one busy cycle that a new
+  // frame may have to wait for.
+  s.delay = {DelayMode::kFixed, 0.05};
+  const RunResult d = run_closed_loop(s, policy, baseline(), quick());
+  EXPECT_GE(d.report.appear_latency_s, 0.05 - 1e-9);
+  EXPECT_LE(d.report.appear_latency_s, 0.05 + 0.05 + frame + step + 1e-9);
+  EXPECT_GE(d.report.clear_latency_s, 0.05 - 1e-9);
+  EXPECT_LE(d.report.clear_latency_s, 0.05 + 0.05 + frame + step + 1e-9);
+  EXPECT_GT(d.report.frames_skipped, 0);  // cycles of 0.05 s cannot keep up with 30 Hz
+}
+
+}  // namespace
+}  // namespace veer::sim
