@@ -6,10 +6,10 @@ find_package(nlohmann_json REQUIRED)
 find_package(PNG REQUIRED)
 
 add_library(veer_sample_replay_lib STATIC sample_replay.cpp)
-target_link_libraries(veer_sample_replay_lib PUBLIC nlohmann_json::nlohmann_json veer::perception)
+target_link_libraries(veer_sample_replay_lib PUBLIC nlohmann_json::nlohmann_json veer::perception veer_replay_html)
 veer_target_defaults(veer_sample_replay_lib)
 
-veer_add_test(replay_html_test SOURCES replay_html_test.cpp DEPS veer_replay_html veer_sample_replay_lib)
+veer_add_test(replay_html_test SOURCES replay_html_test.cpp replay_json_test.cpp DEPS veer_replay_html veer_sample_replay_lib)
 
 veer_add_executable(veer_sample_replay SOURCES make_sample_html.cpp DEPS veer_replay_html veer_sample_replay_lib)
 veer_add_executable(veer_png_stats SOURCES png_stats.cpp DEPS PNG::PNG)

@@ -8,6 +8,10 @@
 #include <set>
 #include <vector>
 
+#include "replay_json.hpp"
+#include "veer/geometry/distance.hpp"
+#include "veer/geometry/shape.hpp"
+#include "veer/geometry/support_map.hpp"
 #include "veer/perception/convex_hull.hpp"
 
 namespace veer::test {
@@ -25,49 +29,21 @@ struct Segment {
   double radius;
 };
 
-// Closest points of segments p0p1 and q0q1 (Ericson, Real-Time Collision Detection, 5.1.9).
-std::pair<Vector3d, Vector3d> closest_points(const Vector3d& p0, const Vector3d& p1, const Vector3d& q0,
-                                             const Vector3d& q1) {
-  const Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  double s = 0.0, t = 0.0;
-  if (a <= 1e-12 && e <= 1e-12) return {p0, q0};
-  if (a <= 1e-12) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= 1e-12) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2), denom = a * e - b * b;
-      s = denom > 1e-12 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0.0) {
-        t = 0.0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1.0) {
-        t = 1.0;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  return {p0 + s * d1, q0 + t * d2};
+// The pose of a shape whose local z axis runs from s.a to s.b, centred between them.
+Eigen::Isometry3d axis_pose(const Segment& s) {
+  Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();
+  X_WS.linear() = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), s.b - s.a).toRotationMatrix();
+  X_WS.translation() = 0.5 * (s.a + s.b);
+  return X_WS;
 }
 
-double round4(double v) { return std::round(v * 1e4) / 1e4; }
+geometry::CylinderSupport cylinder_of(const Segment& s) { return {s.radius, 0.5 * (s.b - s.a).norm()}; }
 
-json vec(const Vector3d& v) { return json::array({round4(v.x()), round4(v.y()), round4(v.z())}); }
-
-// A cylinder or capsule shape whose local z axis runs from a to b.
-json axis_shape(const char* type, const Segment& s) {
-  const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), s.b - s.a);
-  return {{"type", type},
-          {"radius", s.radius},
-          {"length", round4((s.b - s.a).norm())},
-          {"pose",
-           {{"position", vec(0.5 * (s.a + s.b))},
-            {"rotation", json::array({round4(q.x()), round4(q.y()), round4(q.z()), round4(q.w())})}}}};
+geometry::Inflated<geometry::SegmentSupport> capsule_of(const Segment& s) {
+  return {geometry::SegmentSupport{0.5 * (s.b - s.a).norm()}, s.radius};
 }
+
+json vec(const Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 // Link axes of the arm at joint angles q (yaw, shoulder pitch, elbow pitch; pitch = elevation).
 std::array<Segment, 3> arm_links(const std::array<double, 3>& q) {
@@ -159,45 +135,42 @@ json make_sample_replay(double duration_s, double rate_hz) {
     const Segment forearm = forearm_at(t);
     const bool in_workspace = forearm.a.y() < 0.95;
 
-    json frame{{"t", round4(t)}};
+    json frame{{"t", t}};
     json link_shapes = json::array();
-    for (const auto& l : links) link_shapes.push_back(axis_shape("cylinder", l));
+    for (const auto& l : links) {
+      link_shapes.push_back(cli::replay_shape({geometry::Cylinder{l.radius, (l.b - l.a).norm()}, axis_pose(l)}));
+    }
     frame["links"] = link_shapes;
-    frame["obstacles"] = json::array({axis_shape("capsule", forearm)});
+    frame["obstacles"] = json::array(
+        {cli::replay_shape({geometry::Capsule{forearm.radius, (forearm.b - forearm.a).norm()}, axis_pose(forearm)})});
 
-    // Ground truth: link axes vs forearm axis, minus both radii.
+    // Ground truth: the link cylinders against the true capsule.
     double clearance = INFINITY;
     for (const auto& l : links) {
-      const auto [p, q] = closest_points(l.a, l.b, forearm.a, forearm.b);
-      clearance = std::min(clearance, (p - q).norm() - l.radius - forearm.radius);
+      geometry::DistanceCache cache;
+      const auto r = geometry::distance(cylinder_of(l), axis_pose(l), capsule_of(forearm), axis_pose(forearm),
+                                        geometry::DistanceOptions{}, cache);
+      clearance = std::min(clearance, r.distance);
     }
     min_clearance = std::min(min_clearance, clearance);
-    frame["clearance_true"] = round4(clearance);
+    frame["clearance_true"] = clearance;
 
+    // What the pipeline measures: the link cylinders against the perceived hull.
     json hulls = json::array();
     double distance = INFINITY;
+    frame["closest"] = nullptr;
     if (in_workspace) {
       const auto hull = perceived_hull(forearm, camera, rng);
-      json vertices = json::array(), triangles = json::array();
-      for (const auto& v : hull.vertices()) vertices.push_back(vec(v));
-      for (const auto& tri : hull.triangles()) triangles.push_back(json::array({tri[0], tri[1], tri[2]}));
-      hulls.push_back({{"vertices", vertices}, {"triangles", triangles}});
-      // Link surface to the nearest hull vertex.
-      Vector3d best_a, best_b;
+      hulls.push_back(cli::replay_hull(hull));
       for (const auto& l : links) {
-        for (const auto& v : hull.vertices()) {
-          const auto [p, q] = closest_points(l.a, l.b, v, v);
-          const double d = (p - q).norm() - l.radius;
-          if (d < distance) {
-            distance = d;
-            best_a = p + l.radius * (q - p).normalized();
-            best_b = q;
-          }
+        geometry::DistanceCache cache;
+        const auto r = geometry::distance(cylinder_of(l), axis_pose(l), geometry::PolytopeSupport{&hull},
+                                          Eigen::Isometry3d::Identity(), geometry::DistanceOptions{}, cache);
+        if (r.distance < distance) {
+          distance = r.distance;
+          frame["closest"] = {{"a", vec(r.p_WA)}, {"b", vec(r.p_WB)}, {"distance", r.distance}};
         }
       }
-      frame["closest"] = {{"a", vec(best_a)}, {"b", vec(best_b)}, {"distance", round4(distance)}};
-    } else {
-      frame["closest"] = nullptr;
     }
     frame["hulls"] = hulls;
 
@@ -222,25 +195,24 @@ json make_sample_replay(double duration_s, double rate_hz) {
 
     const double cycle = 0.7 + 0.3 * jitter(rng) + (in_workspace ? 0.5 : 0.0) + (decision == "replan" ? 6.0 : 0.0);
     cycles.push_back(cycle);
-    frame["cycle_ms"] = round4(cycle);
+    frame["cycle_ms"] = cycle;
     frames.push_back(frame);
   }
 
-  json table{{"type", "box"},
-             {"size", json::array({1.3, 1.8, 0.04})},
-             {"pose", {{"position", json::array({0.45, 0.0, -0.02})}, {"rotation", json::array({0, 0, 0, 1})}}}};
-  json summary{{"scenario", "sample-crossing-forearm"},
-               {"collided", min_clearance <= 0.0},
-               {"min_clearance", round4(min_clearance)},
-               {"reached_goal", time_to_goal >= 0.0},
-               {"time_to_goal", time_to_goal >= 0.0 ? json(round4(time_to_goal)) : json(nullptr)},
-               {"replans", replans},
-               {"stops", stops},
-               {"frames", n},
-               {"cycle_ms",
-                {{"median", round4(percentile(cycles, 0.5))},
-                 {"p99", round4(percentile(cycles, 0.99))},
-                 {"max", round4(percentile(cycles, 1.0))}}}};
+  Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
+  X_WT.translation() = Vector3d(0.45, 0.0, -0.02);
+  const json table = cli::replay_shape({geometry::Box::from_size(Vector3d(1.3, 1.8, 0.04)), X_WT});
+  json summary{
+      {"scenario", "sample-crossing-forearm"},
+      {"collided", min_clearance <= 0.0},
+      {"min_clearance", min_clearance},
+      {"reached_goal", time_to_goal >= 0.0},
+      {"time_to_goal", time_to_goal >= 0.0 ? json(time_to_goal) : json(nullptr)},
+      {"replans", replans},
+      {"stops", stops},
+      {"frames", n},
+      {"cycle_ms",
+       {{"median", percentile(cycles, 0.5)}, {"p99", percentile(cycles, 0.99)}, {"max", percentile(cycles, 1.0)}}}};
   return {{"format", "veer-replay"},
           {"version", 1},
           {"scenario", "sample-crossing-forearm"},

@@ -1,4 +1,5 @@
-# veer_replay_html: writes a replay (docs/replay-format.md) as one self-contained HTML page. The
+# veer_replay_html: writes replays (docs/replay-format.md): veer shapes and hulls as replay JSON
+# (replay_json.hpp) and a replay as one self-contained HTML page (replay_html.hpp). The
 # viewer (viewer/dist/viewer.js, committed, and viewer/page.html) is compiled in, so the veer
 # binary writes replays offline and building it never needs npm.
 find_package(nlohmann_json REQUIRED)
@@ -14,8 +15,8 @@ add_custom_command(
   COMMENT "Embedding the replay viewer"
   VERBATIM)
 
-add_library(veer_replay_html STATIC replay_html.cpp ${embedded_cpp})
+add_library(veer_replay_html STATIC replay_html.cpp replay_json.cpp ${embedded_cpp})
 target_include_directories(veer_replay_html PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(veer_replay_html PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(veer_replay_html PUBLIC veer::geometry nlohmann_json::nlohmann_json)
 veer_target_defaults(veer_replay_html)
 target_link_libraries(veer PRIVATE veer_replay_html)
