@@ -15,10 +15,11 @@ veer_add_layer(sim
     scenario.cpp
     ground_truth.cpp
     follow_path_policy.cpp
+    avoidance_policy.cpp
     policy_registry.cpp
     closed_loop.cpp
     report.cpp
     replay.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp
-  PUBLIC_DEPS veer::perception veer::geometry veer::robot veer::planning
+  PUBLIC_DEPS veer::avoidance veer::perception veer::geometry veer::robot veer::planning
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

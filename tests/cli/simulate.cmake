@@ -1,7 +1,8 @@
 # veer simulate: closed-loop runs, reports, replays and the scenario suite (quick runs at a low resolution).
 veer_add_cli_test(simulate_help ARGS simulate --help OUTPUT "--policy.*none: no avoidance")
-veer_add_cli_test(simulate_needs_a_controller_or_the_baseline ARGS simulate EXIT 2
-                  OUTPUT "no avoidance controller is built into this veer yet.*--policy none")
+veer_add_cli_test(simulate_avoids_by_default
+                  ARGS simulate data/scenarios/near_miss.yaml --resolution 128x106 --duration 2 --no-timing
+                  OUTPUT "near-miss: policy avoid")
 veer_add_cli_test(simulate_baseline_default_demo
                   ARGS simulate --policy none --resolution 128x106 --duration 3 --report ${CMAKE_BINARY_DIR}/cli_simulate/report.json
                        --html ${CMAKE_BINARY_DIR}/cli_simulate/replay.html

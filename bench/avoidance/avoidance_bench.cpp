@@ -1,0 +1,248 @@
+// The avoidance controller on Baxter's left arm: local goal + re-plan + splice on a suite of blocking obstacles,
+// and whole controller steps without and with perception. See bench/avoidance/README.md.
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "veer/avoidance/controller.hpp"
+#include "veer/io/scenario_file.hpp"
+#include "veer/perception/obstacle_pipeline.hpp"
+#include "veer/perception/voxel_hull.hpp"
+#include "veer/perception/voxel_key.hpp"
+#include "veer/robot/baxter.hpp"
+#include "veer/robot/forward_kinematics.hpp"
+#include "veer/sim/default_scenario.hpp"
+#include "veer/sim/depth_camera_sim.hpp"
+
+namespace {
+
+using Eigen::Vector3d;
+using Eigen::VectorXd;
+using veer::avoidance::Action;
+using veer::avoidance::Controller;
+using veer::avoidance::ControllerConfig;
+using veer::avoidance::ControllerInput;
+using veer::avoidance::Decision;
+using veer::perception::ObstacleSet;
+using veer::planning::JointPath;
+
+constexpr double kResolution = 0.01;
+
+// An obstacle set of one cube of whole voxels centred near c_W, as the pipeline would give it.
+ObstacleSet cube_set(const Vector3d& c_W, double size) {
+  ObstacleSet set;
+  set.status = veer::perception::FrameStatus::kOk;
+  set.resolution_m = kResolution;
+  const int n = static_cast<int>(std::round(size / kResolution));
+  const Vector3d lo = c_W - Vector3d::Constant(size / 2);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const Vector3d p = lo + kResolution * Vector3d(i + 0.5, j + 0.5, k + 0.5);
+        veer::perception::VoxelKey key;
+        if (veer::perception::voxel_key(p.cast<float>(), 1.0 / kResolution, key)) set.voxels.push_back(key);
+      }
+  std::sort(set.voxels.begin(), set.voxels.end());
+  set.voxels.erase(std::unique(set.voxels.begin(), set.voxels.end()), set.voxels.end());
+  veer::perception::Obstacle o{veer::perception::voxel_hull(set.voxels, kResolution), c_W, {}, 0, 0, 0};
+  o.voxel_count = static_cast<int>(set.voxels.size());
+  o.voxels_after_deletion = o.voxel_count;
+  for (const Vector3d& v : o.hull_W.vertices()) o.aabb_W.extend(v);
+  set.obstacles.push_back(std::move(o));
+  return set;
+}
+
+// One case of the re-plan suite: a global path of the arm, where the arm is on it, and a cube on the path ahead.
+struct BlockedCase {
+  JointPath path;
+  double s_arm{0.0};
+  ObstacleSet obstacles;
+};
+
+// Random straight global paths (0.8-1.6 rad) through the arm's free workspace, each blocked by an 8 cm cube at
+// a random link (elbow to hand) 0.25-0.35 rad ahead of the arm. Fixed seed.
+std::vector<BlockedCase> blocked_suite(const veer::robot::RobotModel& robot, int count) {
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto& chain = robot.chain;
+  const auto random_q = [&] {
+    VectorXd q(7);
+    for (int j = 0; j < 7; ++j) {
+      const double lo = chain.lower_limits()[j];
+      const double hi = chain.upper_limits()[j];
+      q[j] = lo + (0.15 + 0.7 * unit(rng)) * (hi - lo);  // away from the limits
+    }
+    return q;
+  };
+  veer::robot::LinkPoses poses(chain);
+  std::vector<BlockedCase> suite;
+  while (static_cast<int>(suite.size()) < count) {
+    const VectorXd a = random_q();
+    VectorXd b = random_q();
+    const double length = 0.8 + 0.8 * unit(rng);
+    b = a + length * (b - a).normalized();
+    if (!chain.within_limits(std::span<const double>(b.data(), 7))) continue;
+    JointPath path({a, b});
+    const double s_arm = 0.2 * length;
+    const double s_cube = s_arm + 0.25 + 0.1 * unit(rng);
+    const VectorXd q = path.at(s_cube);
+    veer::robot::forward_kinematics(chain, std::span<const double>(q.data(), 7), poses);
+    const int shape = static_cast<int>(robot.collision.shapes.size()) - 1 -
+                      static_cast<int>(unit(rng) * 4.0);  // one of the last four shapes (forearm to hand)
+    const auto& s = robot.collision.shapes[static_cast<std::size_t>(shape)];
+    const Vector3d c = (poses.X_WL[s.link] * s.X_LS).translation();
+    if (c.z() < -0.2) continue;  // below the table a workcell would have
+    suite.push_back({std::move(path), s_arm, cube_set(c, 0.08)});
+  }
+  return suite;
+}
+
+Decision step(Controller& c, const JointPath& path, double s, const ObstacleSet& set, bool new_frame) {
+  const VectorXd q = path.at(s);
+  const VectorXd qdot = VectorXd::Zero(7);
+  ControllerInput in;
+  in.q = std::span<const double>(q.data(), 7);
+  in.qdot = std::span<const double>(qdot.data(), 7);
+  in.path = &path;
+  in.path_s = s;
+  in.obstacles = &set;
+  in.new_frame = new_frame;
+  return c.step(in);
+}
+
+// Local goal + re-plan + splice, case after case of the suite (20 ms budget, the default).
+void BM_Replan(benchmark::State& state) {
+  const veer::robot::RobotModel robot = veer::robot::baxter_arm(veer::robot::BaxterArm::kLeft);
+  static const std::vector<BlockedCase> suite = blocked_suite(robot, 60);
+  ControllerConfig config;
+  config.deadline_s = 0.0;
+  std::vector<double> replan_ms;
+  long predicted = 0;
+  long solved = 0;
+  long blocked_goal = 0;
+  std::size_t i = 0;
+  Controller controller(robot, {}, config);
+  for (auto _ : state) {
+    const BlockedCase& c = suite[i++ % suite.size()];
+    const Decision d = step(controller, c.path, c.s_arm, c.obstacles, true);
+    if (!d.predicted) continue;
+    ++predicted;
+    if (d.reason == veer::avoidance::Reason::kLocalGoalBlocked) ++blocked_goal;
+    if (d.replan_attempted) replan_ms.push_back(1e3 * (d.times.local_goal_s + d.times.replan_s));
+    if (d.action == Action::kNewPath) ++solved;
+  }
+  std::sort(replan_ms.begin(), replan_ms.end());
+  const auto attempts = static_cast<double>(replan_ms.size());
+  state.counters["cases"] = static_cast<double>(suite.size());
+  state.counters["success_pct"] = attempts > 0 ? 100.0 * static_cast<double>(solved) / attempts : 0.0;
+  state.counters["replan_median_ms"] = attempts > 0 ? replan_ms[replan_ms.size() / 2] : 0.0;
+  state.counters["replan_p95_ms"] = attempts > 0 ? replan_ms[static_cast<std::size_t>(0.95 * (attempts - 1))] : 0.0;
+  state.counters["goal_blocked"] = static_cast<double>(blocked_goal);
+  state.counters["no_collision_predicted"] = static_cast<double>(state.iterations() - predicted);
+}
+
+// Steps without perception on a given obstacle set: clear (far obstacle), near with a free path ahead (the path
+// check runs), and near in a loop of new frames (warm caches, as at camera rate).
+void BM_StepClear(benchmark::State& state) {
+  const veer::robot::RobotModel robot = veer::robot::baxter_arm(veer::robot::BaxterArm::kLeft);
+  const JointPath path({VectorXd::Zero(7), (VectorXd(7) << 0.8, -0.3, 0.0, 0.9, 0.0, 0.9, 0.0).finished()});
+  const ObstacleSet set = cube_set(Vector3d(1.2, 1.0, 0.5), 0.2);
+  ControllerConfig config;
+  Controller c(robot, {}, config);
+  double s = 0.0;
+  Decision d;
+  for (auto _ : state) {
+    d = step(c, path, s, set, false);
+    s = std::fmod(s + 1e-3, path.length());
+    benchmark::DoNotOptimize(d.action);
+  }
+  state.counters["distance_m"] = d.closest ? d.closest->distance : -1.0;
+  state.counters["path_checked"] = d.path_checked ? 1.0 : 0.0;
+}
+
+void BM_StepNearPathFree(benchmark::State& state) {
+  const veer::robot::RobotModel robot = veer::robot::baxter_arm(veer::robot::BaxterArm::kLeft);
+  const JointPath path({(VectorXd(7) << -0.6, 0.0, 0.0, 0.3, 0.0, 0.3, 0.0).finished(),
+                        (VectorXd(7) << 0.6, 0.0, 0.0, 0.3, 0.0, 0.3, 0.0).finished()});
+  // A cube 20 cm below the hand's sweep: within the check distance, clear of the path.
+  veer::robot::LinkPoses poses(robot.chain);
+  const VectorXd q = path.at(0.6);
+  veer::robot::forward_kinematics(robot.chain, std::span<const double>(q.data(), 7), poses);
+  const auto& hand = robot.collision.shapes.back();
+  const Vector3d c = (poses.X_WL[hand.link] * hand.X_LS).translation() - Vector3d(0.0, 0.0, 0.25);
+  const ObstacleSet set = cube_set(c, 0.08);
+  Controller controller(robot, {}, ControllerConfig{});
+  double s = 0.4;
+  Decision d;
+  for (auto _ : state) {
+    d = step(controller, path, s, set, false);
+    s = 0.4 + std::fmod(s - 0.4 + 1e-3, 0.4);
+    benchmark::DoNotOptimize(d.action);
+  }
+  state.counters["distance_m"] = d.closest ? d.closest->distance : -1.0;
+  state.counters["path_checked"] = d.path_checked ? 1.0 : 0.0;
+  state.counters["free"] = d.predicted ? 0.0 : 1.0;
+}
+
+// Depth image to decision on the default demo's workcell at t = 1.5 s (the forearm in the arm's path):
+// the pipeline (Kinect V2 frame, 2 cm voxels as in the demo) then the controller step.
+void BM_StepWithPerception(benchmark::State& state) {
+  const veer::sim::Scenario sc = veer::io::parse_scenario(veer::sim::default_scenario_yaml(),
+                                                          std::string(veer::sim::default_scenario_source()), ".");
+  const double t = 1.5;
+  const JointPath path(sc.waypoints);
+  const double s = 0.35 * path.length();
+  const VectorXd q = path.at(s);
+  veer::robot::LinkPoses poses(sc.robot.chain);
+  veer::robot::forward_kinematics(sc.robot.chain, std::span<const double>(q.data(), 7), poses);
+  const std::vector<veer::geometry::PlacedShape> arm = veer::robot::placed_shapes(sc.robot.collision, poses);
+  std::vector<veer::geometry::PlacedShape> world;
+  sc.scene.shapes_at(t, world);
+  std::vector<veer::geometry::PlacedShape> statics;
+  sc.scene.static_shapes(statics);
+  world.insert(world.end(), arm.begin(), arm.end());
+  const auto camera = sc.camera.model();
+  veer::sim::DepthCameraSim sim(camera, sc.camera.noise);
+  veer::perception::DepthImage image;
+  (void)sim.render(world, sc.camera.pose(), 1, image);
+  veer::perception::ObstaclePipeline pipeline(sc.perception);
+  pipeline.add_static_shapes(statics);
+  ObstacleSet set;
+  ControllerConfig config;
+  config.safe_distance_m = sc.safe_distance;
+  Controller controller(sc.robot, statics, config);
+  Decision d;
+  double perception_ms = 0.0;
+  for (auto _ : state) {
+    pipeline.process(image, camera, sc.camera.pose(), arm, t, set);
+    perception_ms = 1e3 * set.timings.total_s;
+    d = step(controller, path, s, set, true);
+    benchmark::DoNotOptimize(d.action);
+  }
+  state.counters["obstacles"] = static_cast<double>(set.obstacles.size());
+  state.counters["perception_ms"] = perception_ms;
+  state.counters["distance_m"] = d.closest ? d.closest->distance : -1.0;
+  state.counters["path_checked"] = d.path_checked ? 1.0 : 0.0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::RegisterBenchmark("replan/baxter_blocked_suite/veer", BM_Replan)
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(60);
+  benchmark::RegisterBenchmark("controller_step/clear/veer", BM_StepClear)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("controller_step/near_path_free/veer", BM_StepNearPathFree)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("controller_step/with_perception/veer", BM_StepWithPerception)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

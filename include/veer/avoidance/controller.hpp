@@ -1,0 +1,75 @@
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "veer/avoidance/controller_config.hpp"
+#include "veer/avoidance/decision.hpp"
+#include "veer/geometry/shape.hpp"
+#include "veer/perception/obstacle_set.hpp"
+#include "veer/planning/joint_path.hpp"
+#include "veer/robot/robot_model.hpp"
+
+namespace veer::avoidance {
+
+/// Everything one step sees. References are used during the step() call only.
+struct ControllerInput {
+  double t_s{0.0};               ///< time of the robot state, s (the clock of ObstacleSet::timestamp_s)
+  std::span<const double> q;     ///< joint positions, rad (chain order)
+  std::span<const double> qdot;  ///< joint velocities, rad/s
+  /// The path the arm is executing: the global path, or the last Decision::path it switched to. Required.
+  const planning::JointPath* path{nullptr};
+  /// Arc length (rad) of the arm along `path`, from its executor; NaN: the point of `path` nearest to q.
+  double path_s{0.0};
+  /// The newest obstacle set (nullptr before the first frame). When the same object is refilled frame after
+  /// frame, set new_frame on the first step after each refill.
+  const perception::ObstacleSet* obstacles{nullptr};
+  bool new_frame{false};  ///< `obstacles` holds a frame no earlier step has seen
+};
+
+/// Monotonic seconds, used only to time the stages and to enforce ControllerConfig::deadline_s.
+using StepClock = std::function<double()>;
+
+/// The system's steady clock in seconds (the default StepClock).
+[[nodiscard]] double steady_seconds();
+
+/// The method, one step at a time: stage 1 measures the closest distance between every padded link shape and
+/// every perceived obstacle hull (GJK, warm-started across steps); within the check distance, stage 2 checks
+/// the rest of the executed path with the adaptive, tunnelling-free DCD (hulls, confirmed against the octree);
+/// when it predicts a collision, stage 3 picks the local goal beyond it on the path, re-plans a local path to
+/// it (OMPL, every edge proven by the DCD, against the obstacles and the static scene) and splices it in, so
+/// that the arm rejoins its path at the local goal. Everything else fails safe (see Reason): missing, unusable
+/// or stale data, no way around, an overrun. The rules, thresholds and their defaults are in docs/avoidance.md.
+///
+/// Pure step function: no threads, no I/O, time comes in with the input; decisions depend on the clock only
+/// through the deadline (a deadline of 0 makes them depend on the inputs and the seed alone). Not thread-safe.
+class Controller {
+ public:
+  /// Takes the robot (its collision model's padding is the arm's safety margin), the known static scene (what
+  /// the global path was planned against; re-planned paths keep config.static_clearance_m from it) and the
+  /// settings. Throws veer::InputError when the settings are invalid (ControllerConfig::validate), the model does
+  /// not fit the chain, a static shape is invalid or a joint has no finite limits.
+  Controller(robot::RobotModel robot, std::span<const geometry::PlacedShape> static_scene, ControllerConfig config,
+             StepClock clock = steady_seconds);
+  ~Controller();
+  Controller(Controller&&) noexcept;
+  Controller& operator=(Controller&&) noexcept;
+  Controller(const Controller&) = delete;
+  Controller& operator=(const Controller&) = delete;
+
+  /// The decision for this step. Never throws; faults become a stop with their reason.
+  [[nodiscard]] Decision step(const ControllerInput& input);
+
+  /// The settings used.
+  [[nodiscard]] const ControllerConfig& config() const;
+  /// The robot used.
+  [[nodiscard]] const robot::RobotModel& robot() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace veer::avoidance

@@ -1,0 +1,74 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace veer::avoidance {
+
+/// Settings of the avoidance controller, read from one YAML block (parse_controller_config). Distances in
+/// metres are clearances between the arm's padded link shapes and the obstacle hulls grown by
+/// obstacle_margin_m. The defaults are documented in docs/avoidance.md and are what `veer simulate` uses.
+struct ControllerConfig {
+  /// Clearance the method keeps (`safe_distance`, > 0): below it the arm slows down, and a re-planned path
+  /// and its local goal keep at least this much wherever the arm is not already closer.
+  double safe_distance_m{0.10};
+  /// Protective stop (`stop_distance`, >= 0, < safe_distance): closer than this the arm stops at once.
+  double stop_distance_m{0.04};
+  /// The path ahead is checked (`check_distance`, >= safe_distance) whenever the arm is closer than this to
+  /// an obstacle. The method as published checks only below the safe distance; looking earlier leaves
+  /// time to re-plan before the arm has to slow down.
+  double check_distance_m{0.30};
+  /// Look-ahead of the obstacle motion (`prediction_horizon`, s, >= 0): the path ahead, the local goal and the
+  /// re-plan are checked against where each moving obstacle may be within this time at its estimated velocity
+  /// (the volume it sweeps), and the check distance grows by the fastest obstacle's speed times it. 0 = off.
+  double prediction_horizon_s{0.5};
+  /// Obstacles slower than this (`min_tracked_speed`, m/s, >= 0) count as still (centroid jitter).
+  double min_tracked_speed_mps{0.1};
+  /// Growth of every perceived obstacle (`obstacle_margin`, >= 0): position uncertainty of the hulls.
+  double obstacle_margin_m{0.01};
+  /// Clearance a re-planned path keeps from the known static scene (`static_clearance`, >= 0); lowered to what
+  /// the arm and the local goal already have when they are closer (the global path was planned against it).
+  double static_clearance_m{0.01};
+  /// Extra clearance the local goal needs on top of the safe distance (`local_goal_margin`, >= 0).
+  double local_goal_margin_m{0.05};
+  /// Resolution of the local-goal search along the path (`local_goal_resolution`, rad, > 0).
+  double local_goal_resolution{0.02};
+  /// Clearance to resume after a protective stop (`resume_distance`, >= stop_distance): hysteresis so that
+  /// noise around the stop distance does not start and stop the arm every frame.
+  double resume_distance_m{0.06};
+  /// Slowest speed factor while closer than the safe distance on a free path (`min_speed_factor`, (0, 1]):
+  /// the factor falls linearly from 1 at the safe distance to this at the stop distance.
+  double min_speed_factor{0.25};
+  /// OMPL planner of the local re-plan (`planner`, e.g. RRTConnect).
+  std::string planner{"RRTConnect"};
+  /// Wall-clock budget of one local re-plan (`plan_budget`, s, > 0).
+  double plan_budget_s{0.020};
+  /// Cap on planner iterations (`plan_max_iterations`, >= 0, 0 = none): makes re-plans independent of the
+  /// machine's speed when it binds before the budget.
+  std::int64_t plan_max_iterations{0};
+  /// Random shortcut attempts on a local path (`shortcut_attempts`, >= 0).
+  int shortcut_attempts{48};
+  /// Seed of the re-planner (`seed`): same inputs and seed, same decisions.
+  std::uint32_t seed{1};
+  /// Confirm hull contacts against the octree's voxels with FCL (`use_octree`).
+  bool use_octree{true};
+  /// No usable frame for longer than this (`stale_timeout`, s, > 0): the data is stale and the arm stops.
+  double stale_timeout_s{0.20};
+  /// A step whose computation took longer than this (`deadline`, s, >= 0, 0 = off) stops the arm: its
+  /// answer is late. Measured with the clock given to the controller.
+  double deadline_s{0.050};
+  /// Samples a path check may spend (`max_path_checks`, > 0) before it counts as unproven (a collision).
+  int max_path_checks{20000};
+
+  /// Throws veer::InputError naming `where` and the field when a value is out of range or the distances are
+  /// not ordered stop < safe <= check and stop <= resume.
+  void validate(const std::string& where) const;
+};
+
+/// Reads a controller block (YAML text; empty text = all defaults) over `defaults` (fields not given keep
+/// their value). Unknown fields, wrong types and out-of-range values throw veer::InputError naming `where`
+/// and the field, e.g. "crossing.yaml: controller: stop_distance: must be >= 0".
+[[nodiscard]] ControllerConfig parse_controller_config(const std::string& yaml_text, const std::string& where,
+                                                       const ControllerConfig& defaults = {});
+
+}  // namespace veer::avoidance

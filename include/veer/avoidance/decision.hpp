@@ -1,0 +1,83 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "veer/planning/joint_path.hpp"
+
+namespace veer::avoidance {
+
+/// What the arm is told to do until the next step.
+enum class Action {
+  kFollow,      ///< follow the path being executed at full (scenario) speed; also: resume after a slow-down or stop
+  kNewPath,     ///< switch to Decision::path, which starts at the current configuration (a local re-plan spliced in)
+  kScaleSpeed,  ///< follow the path being executed at Decision::speed_factor of full speed
+  kStop,        ///< protective stop: brake to rest on the path at full deceleration and hold
+};
+
+/// Name of an action: "follow", "new_path", "scale_speed", "stop".
+[[nodiscard]] const char* to_string(Action action);
+
+/// Why the controller decided what it did. Every reason but the first three and kReplanned leads to a stop.
+enum class Reason {
+  kClear,             ///< no obstacle within the check distance (follow)
+  kPathFree,          ///< an obstacle is near but the path ahead keeps the required clearance (follow)
+  kApproaching,       ///< closer than the safe distance on a free path (scale speed)
+  kReplanned,         ///< a collision was predicted and a local path around it was found (new path)
+  kTooClose,          ///< closer than the stop distance, or not yet back beyond the resume distance (stop)
+  kNoObstacleData,    ///< no frame has been processed yet (stop)
+  kUnusableFrame,     ///< the newest frame could not be used, e.g. a blind sensor (stop)
+  kStaleData,         ///< no usable frame for longer than the stale timeout (stop)
+  kInvalidState,      ///< the robot state has the wrong size, is not finite, or the path does not fit (stop)
+  kLocalGoalBlocked,  ///< a collision is predicted and no clear configuration follows it on the path (stop, wait)
+  kNoLocalPath,       ///< a collision is predicted and no local path was found within the budget (stop)
+  kDeadlineOverrun,   ///< the step took longer than the deadline: its answer is late (stop)
+};
+
+/// Name of a reason, snake_case, e.g. "local_goal_blocked".
+[[nodiscard]] const char* to_string(Reason reason);
+
+/// The closest (link shape, obstacle) pair the controller measured, world frame, metres.
+struct ClosestPair {
+  double distance{0.0};  ///< signed clearance between the padded link shape and the grown hull (< 0: overlap)
+  int shape{-1};         ///< index into the robot's CollisionModel::shapes
+  int link{-1};          ///< chain link index of that shape
+  int obstacle{-1};      ///< index into the ObstacleSet's obstacles
+  Eigen::Vector3d p_arm_W{Eigen::Vector3d::Zero()};       ///< witness point on the padded link shape
+  Eigen::Vector3d p_obstacle_W{Eigen::Vector3d::Zero()};  ///< witness point on the grown hull
+};
+
+/// The first collision the path check predicted on the path ahead.
+struct PredictedCollision {
+  planning::PathPosition position;  ///< where on the executed path
+  double s{0.0};                    ///< arc length from the path's start, rad
+  double distance_ahead{0.0};       ///< arc length from the arm to it, rad
+  int link{-1};                     ///< chain link that collides
+  int obstacle{-1};                 ///< obstacle index (-1 when found in the voxels only)
+};
+
+/// Compute time of each stage of one step, seconds, measured with the controller's clock (0 when skipped).
+struct StageTimes {
+  double monitor_s{0.0};     ///< distance of every link to every obstacle (GJK)
+  double path_check_s{0.0};  ///< adaptive DCD of the path ahead (and the octree build it needed)
+  double local_goal_s{0.0};  ///< local-goal search
+  double replan_s{0.0};      ///< local re-plan (OMPL) and splice
+  double total_s{0.0};       ///< the whole step
+};
+
+/// One step's answer, with what it was based on.
+struct Decision {
+  Action action{Action::kStop};          ///< see Action
+  Reason reason{Reason::kInvalidState};  ///< see Reason
+  /// kNewPath: the path to follow from now on (rad); its first waypoint is the configuration of the step, it
+  /// rejoins the executed path at the local goal and ends at its goal.
+  std::optional<planning::JointPath> path;
+  double speed_factor{0.0};            ///< kScaleSpeed: fraction of full speed, (0, 1); 1 for kFollow, 0 for kStop
+  std::optional<ClosestPair> closest;  ///< when obstacle data was usable and there was an obstacle
+  std::optional<PredictedCollision> predicted;  ///< when a path check predicted a collision
+  bool path_checked{false};                     ///< a path check of the path ahead ran this step
+  bool replan_attempted{false};                 ///< a local re-plan ran this step
+  StageTimes times;                             ///< per-stage compute times
+};
+
+}  // namespace veer::avoidance

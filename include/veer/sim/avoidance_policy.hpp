@@ -1,0 +1,35 @@
+#pragma once
+
+#include <memory>
+
+#include "veer/avoidance/controller_config.hpp"
+#include "veer/sim/policy.hpp"
+
+namespace veer::sim {
+
+/// The controller's settings for a scenario: the defaults scaled to the scenario's safe distance (stop and
+/// resume distances in proportion, the check distance 0.2 m beyond it), its seed, then the scenario's
+/// `controller:` block over them. Throws veer::InputError naming the file and field on a bad block.
+[[nodiscard]] avoidance::ControllerConfig scenario_controller_config(const Scenario& scenario);
+
+/// veer's avoidance controller (avoidance::Controller) driven by the closed loop: each control step hands it the
+/// newest obstacle set and the arm's state on the path being executed, and turns its decision into the
+/// simulator's. Registered as "avoid", the default policy.
+class AvoidancePolicy final : public Policy {
+ public:
+  /// Builds the controller for the scenario's robot, static scene and settings (scenario_controller_config).
+  explicit AvoidancePolicy(const Scenario& scenario);
+  ~AvoidancePolicy() override;
+  AvoidancePolicy(const AvoidancePolicy&) = delete;
+  AvoidancePolicy& operator=(const AvoidancePolicy&) = delete;
+
+  /// The controller's decision for this step (its stages timed as "monitor", "path_check", "local_goal",
+  /// "replan").
+  Decision step(const PolicyInput& input) override;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace veer::sim

@@ -1,0 +1,11 @@
+find_package(yaml-cpp REQUIRED)
+
+veer_add_layer(avoidance
+  SOURCES
+    controller_config.cpp
+    static_obstacles.cpp
+    obstacle_checker.cpp
+    obstacle_motion.cpp
+    controller.cpp
+  PUBLIC_DEPS veer::collision veer::planning veer::perception veer::robot veer::geometry
+  PRIVATE_DEPS yaml-cpp)

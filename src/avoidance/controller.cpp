@@ -1,0 +1,388 @@
+#include "veer/avoidance/controller.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <utility>
+
+#include "veer/avoidance/obstacle_checker.hpp"
+#include "veer/avoidance/obstacle_motion.hpp"
+#include "veer/avoidance/static_obstacles.hpp"
+#include "veer/collision/distance_monitor.hpp"
+#include "veer/collision/path_checker.hpp"
+#include "veer/error.hpp"
+#include "veer/planning/local_goal.hpp"
+#include "veer/planning/local_planner.hpp"
+#include "veer/robot/motion_bound.hpp"
+
+namespace veer::avoidance {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// The path ahead must keep at least the clearance the arm has now minus this slack (m), so that the check
+// does not flag the arm's own configuration when it is already inside the safe distance.
+constexpr double kClearanceSlack = 0.005;
+
+planning::JointBounds joint_bounds(const robot::KinematicChain& chain) {
+  planning::JointBounds b{Eigen::VectorXd(chain.dof()), Eigen::VectorXd(chain.dof())};
+  for (int j = 0; j < chain.dof(); ++j) {
+    b.lower[j] = chain.lower_limits()[j];
+    b.upper[j] = chain.upper_limits()[j];
+    if (!std::isfinite(b.lower[j]) || !std::isfinite(b.upper[j]) || !(b.lower[j] < b.upper[j])) {
+      throw InputError("avoidance controller: joint " + chain.dof_names()[j] +
+                       " needs finite, increasing position limits for re-planning");
+    }
+  }
+  return b;
+}
+
+planning::PlannerOptions planner_options(const ControllerConfig& c) {
+  planning::PlannerOptions o;
+  o.planner = c.planner;
+  o.time_budget_s = c.plan_budget_s;
+  o.max_iterations = static_cast<std::size_t>(c.plan_max_iterations);
+  o.shortcut_attempts = c.shortcut_attempts;
+  return o;
+}
+
+// Arc length per metre of the fastest point of the arm in any joint direction: no point of link k moves more
+// than sum_j c_kj |dq_j| <= |c_k| |dq| (Cauchy-Schwarz), so |dq| <= d / max_k |c_k| moves no point more than d.
+double metres_to_arc_length(const robot::MotionBound& bound) {
+  double worst = 0.0;
+  for (int k = 0; k < bound.link_count(); ++k) {
+    double sq = 0.0;
+    for (double c : bound.coefficients(k)) sq += c * c;
+    worst = std::max(worst, std::sqrt(sq));
+  }
+  return worst > 0.0 ? 1.0 / worst : kInf;
+}
+
+planning::PathPosition to_planning(const collision::PathPosition& p) { return {p.segment, p.t}; }
+collision::PathPosition to_collision(const planning::PathPosition& p) { return {p.segment, p.t}; }
+
+}  // namespace
+
+double steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+struct Controller::Impl {
+  Impl(robot::RobotModel r, std::span<const geometry::PlacedShape> statics, ControllerConfig c, StepClock k)
+      : robot(std::move(r)),
+        config(std::move(c)),
+        clock(std::move(k)),
+        monitor(robot.chain, robot.collision),
+        paths(robot.chain, robot.collision),
+        checker(robot.chain, robot.collision, static_obstacle_set(statics)),
+        planner(joint_bounds(robot.chain), planner_options(config)),
+        arc_per_metre(metres_to_arc_length(paths.motion_bound())),
+        q(robot.chain.dof()) {
+    if (!clock) throw InputError("avoidance controller: no clock given");
+  }
+
+  Decision step(const ControllerInput& in);
+  void measure_closest(Decision& d);
+  void check_and_avoid(const ControllerInput& in, double distance, Decision& d);
+  void replan(const ControllerInput& in, const collision::PathCheckResult& hit, double required, Decision& d);
+  [[nodiscard]] double elapsed_since(double t0) const { return clock() - t0; }
+
+  robot::RobotModel robot;
+  ControllerConfig config;
+  StepClock clock;
+  collision::DistanceMonitor monitor;
+  collision::PathChecker paths;
+  ObstacleChecker checker;
+  planning::LocalPlanner planner;
+  double arc_per_metre;
+  Eigen::VectorXd q;
+  const perception::ObstacleSet* seen{nullptr};  // the newest set, which the monitor measures
+  ObstacleTracker tracker;
+  perception::ObstacleSet swept;                  // `seen` swept along the obstacles' motion
+  const perception::ObstacleSet* ahead{nullptr};  // what the path ahead is checked against: seen or swept
+  double obstacle_speed{0.0};                     // fastest tracked obstacle of the newest frame, m/s
+  bool stopped_close{false};                      // latched by kTooClose until the resume distance
+  // A failed re-plan is not retried until a new frame arrives or the arm is on another path.
+  bool plan_failed{false};
+  const planning::JointPath* failed_path{nullptr};
+};
+
+namespace {
+
+Decision stop(Decision d, Reason reason) {
+  d.action = Action::kStop;
+  d.reason = reason;
+  d.speed_factor = 0.0;
+  d.path.reset();
+  return d;
+}
+
+}  // namespace
+
+Decision Controller::Impl::step(const ControllerInput& in) {
+  const double t0 = clock();
+  Decision d;
+  const int dof = robot.chain.dof();
+  const auto finish = [&](Decision out) {
+    out.times.total_s = elapsed_since(t0);
+    if (config.deadline_s > 0.0 && out.times.total_s > config.deadline_s && out.action != Action::kStop) {
+      out = stop(std::move(out), Reason::kDeadlineOverrun);
+    }
+    return out;
+  };
+
+  const bool state_ok = static_cast<int>(in.q.size()) == dof && static_cast<int>(in.qdot.size()) == dof &&
+                        std::all_of(in.q.begin(), in.q.end(), [](double v) { return std::isfinite(v); }) &&
+                        std::all_of(in.qdot.begin(), in.qdot.end(), [](double v) { return std::isfinite(v); }) &&
+                        std::isfinite(in.t_s) && in.path != nullptr && in.path->dimension() == dof;
+  if (!state_ok) return finish(stop(std::move(d), Reason::kInvalidState));
+  for (int j = 0; j < dof; ++j) q[j] = in.q[static_cast<std::size_t>(j)];
+
+  if (in.obstacles == nullptr) {
+    seen = nullptr;
+    monitor.clear_obstacles();
+    checker.set_obstacles(nullptr);
+    return finish(stop(std::move(d), Reason::kNoObstacleData));
+  }
+  const perception::FrameStatus status = in.obstacles->status;
+  const bool usable = status == perception::FrameStatus::kOk || status == perception::FrameStatus::kHullFallback;
+  if (in.new_frame || in.obstacles != seen) {
+    seen = in.obstacles;
+    monitor.set_obstacles(*seen);
+    plan_failed = false;
+    ahead = seen;
+    obstacle_speed = 0.0;
+    if (usable) {
+      const auto velocities = tracker.update(*seen);
+      obstacle_speed = tracker.max_speed();
+      if (config.prediction_horizon_s > 0.0 && obstacle_speed > config.min_tracked_speed_mps) {
+        sweep_obstacles(*seen, velocities, config.prediction_horizon_s, config.min_tracked_speed_mps, swept);
+        ahead = &swept;
+      }
+    }
+    checker.set_obstacles(ahead);
+  }
+  if (!usable) return finish(stop(std::move(d), Reason::kUnusableFrame));
+  if (!(in.t_s - seen->timestamp_s <= config.stale_timeout_s)) return finish(stop(std::move(d), Reason::kStaleData));
+
+  // Stage 1: the closest distance, every step (the arm moves between frames).
+  const double t_monitor = clock();
+  collision::MeasureRequest request;
+  request.obstacle_margin_m = config.obstacle_margin_m;
+  const collision::MonitorResult& m = monitor.measure(in.q, request);
+  d.times.monitor_s = elapsed_since(t_monitor);
+  if (m.status == collision::MonitorStatus::kInvalidInput) return finish(stop(std::move(d), Reason::kInvalidState));
+  if (m.status != collision::MonitorStatus::kOk && m.status != collision::MonitorStatus::kNoObstacles) {
+    return finish(stop(std::move(d), Reason::kUnusableFrame));
+  }
+  const double distance = m.distance;
+  if (m.status == collision::MonitorStatus::kOk) {
+    d.closest = ClosestPair{m.distance, m.shape, m.link, m.obstacle, m.p_WA, m.p_WB};
+  }
+
+  if (distance < config.stop_distance_m) stopped_close = true;
+  if (stopped_close && distance < config.resume_distance_m) return finish(stop(std::move(d), Reason::kTooClose));
+  stopped_close = false;
+
+  // Moving obstacles are looked at earlier: as far as the fastest of them gets within the prediction horizon.
+  const double check_distance = config.check_distance_m + obstacle_speed * config.prediction_horizon_s;
+  if (!(distance < check_distance)) {
+    d.action = Action::kFollow;
+    d.reason = Reason::kClear;
+    d.speed_factor = 1.0;
+    return finish(std::move(d));
+  }
+  check_and_avoid(in, distance, d);
+  return finish(std::move(d));
+}
+
+void Controller::Impl::check_and_avoid(const ControllerInput& in, double distance, Decision& d) {
+  const planning::JointPath& path = *in.path;
+  planning::PathPosition here;
+  try {
+    here = std::isnan(in.path_s) ? path.closest_position(q) : path.position_at(in.path_s);
+  } catch (const InputError&) {
+    d = stop(std::move(d), Reason::kInvalidState);
+    return;
+  }
+  // Stage 2: the rest of the path, at the safe distance, or at what the arm has now when it is closer.
+  const double required = std::clamp(distance - kClearanceSlack, config.stop_distance_m, config.safe_distance_m);
+  collision::PathCheckOptions options;
+  options.required_clearance_m = required + config.obstacle_margin_m;
+  options.use_octree = config.use_octree && ahead == seen && !seen->voxels.empty();
+  options.max_checks = config.max_path_checks;
+  options.record_profile = false;
+  const double t_check = clock();
+  const collision::PathCheckResult& hit = paths.check(path.waypoints(), to_collision(here), *ahead, options);
+  d.times.path_check_s = elapsed_since(t_check);
+  d.path_checked = true;
+
+  if (hit.status == collision::PathStatus::kFree) {
+    if (distance < config.safe_distance_m) {
+      const double f = (distance - config.stop_distance_m) / (config.safe_distance_m - config.stop_distance_m);
+      d.action = Action::kScaleSpeed;
+      d.reason = Reason::kApproaching;
+      d.speed_factor =
+          std::clamp(config.min_speed_factor + (1.0 - config.min_speed_factor) * f, config.min_speed_factor, 1.0);
+    } else {
+      d.action = Action::kFollow;
+      d.reason = Reason::kPathFree;
+      d.speed_factor = 1.0;
+    }
+    return;
+  }
+  if (hit.status == collision::PathStatus::kInvalidInput) {
+    d = stop(std::move(d), Reason::kInvalidState);
+    return;
+  }
+  if (hit.status == collision::PathStatus::kNoObstacleData) {
+    d = stop(std::move(d), Reason::kUnusableFrame);
+    return;
+  }
+  // A collision, or a check that could not prove the path: both are treated as a collision ahead.
+  const double s_here = path.arc_length(here);
+  d.predicted =
+      PredictedCollision{to_planning(hit.collision), s_here + hit.collision_s, hit.collision_s, hit.link, hit.obstacle};
+  replan(in, hit, required, d);
+}
+
+void Controller::Impl::replan(const ControllerInput& in, const collision::PathCheckResult& hit, double required,
+                              Decision& d) {
+  const planning::JointPath& path = *in.path;
+  // Stage 3a: the local goal, the first configuration beyond the collision with the safe distance plus a margin.
+  const double t_goal = clock();
+  planning::LocalGoalOptions goal_options;
+  goal_options.safe_distance_m = config.safe_distance_m;
+  goal_options.margin_m = config.local_goal_margin_m;
+  goal_options.resolution = config.local_goal_resolution;
+  goal_options.max_samples = 4096;
+  checker.set_requirements(required, config.obstacle_margin_m, 0.0);
+  const planning::ClearanceFunction clearance = [this](const Eigen::VectorXd& qq) {
+    return checker.dynamic_clearance(qq);
+  };
+  const double arc_per_metre_ = arc_per_metre;
+  const planning::SafeStepFunction safe_step = [arc_per_metre_](const Eigen::VectorXd&, double metres) {
+    return metres * arc_per_metre_;
+  };
+  planning::LocalGoal goal;
+  try {
+    goal = planning::find_local_goal(path, to_planning(hit.collision), clearance, goal_options, safe_step);
+  } catch (const InputError&) {
+    goal.status = planning::LocalGoalStatus::kSampleLimit;
+  }
+  d.times.local_goal_s = elapsed_since(t_goal);
+  if (goal.status != planning::LocalGoalStatus::kFound && goal.status != planning::LocalGoalStatus::kGoal) {
+    d = stop(std::move(d), Reason::kLocalGoalBlocked);
+    return;
+  }
+  if (plan_failed && failed_path == in.path) {
+    d = stop(std::move(d), Reason::kNoLocalPath);
+    return;
+  }
+
+  // Stage 3b: a local path from here to the local goal, every edge proven by the DCD, spliced into the path.
+  const double t_plan = clock();
+  d.replan_attempted = true;
+  const double static_here = checker.static_clearance(q);
+  const double static_goal = checker.static_clearance(goal.q);
+  const double static_required =
+      std::max(0.0, std::min({config.static_clearance_m, static_here - 1e-3, static_goal - 1e-3}));
+  checker.set_requirements(required, config.obstacle_margin_m, static_required);
+  checker.set_use_octree(config.use_octree && ahead == seen);
+  checker.set_max_checks(config.max_path_checks);
+  const planning::PlanResult plan = planner.plan(q, goal.q, checker, checker, config.seed);
+  bool spliced = false;
+  if (plan.status == planning::PlanStatus::kSolved && plan.path) {
+    try {
+      std::vector<Eigen::VectorXd> waypoints = plan.path->waypoints();
+      const planning::JointPath rest = path.sub_path(goal.position);
+      waypoints.insert(waypoints.end(), rest.waypoints().begin() + 1, rest.waypoints().end());
+      waypoints.front() = q;  // exactly the arm's configuration
+      d.path.emplace(std::move(waypoints));
+      spliced = true;
+    } catch (const InputError&) {
+      spliced = false;
+    }
+  }
+  d.times.replan_s = elapsed_since(t_plan);
+  if (!spliced) {
+    plan_failed = true;
+    failed_path = in.path;
+    d = stop(std::move(d), Reason::kNoLocalPath);
+    return;
+  }
+  plan_failed = false;
+  d.action = Action::kNewPath;
+  d.reason = Reason::kReplanned;
+  d.speed_factor = 1.0;
+}
+
+Controller::Controller(robot::RobotModel robot, std::span<const geometry::PlacedShape> static_scene,
+                       ControllerConfig config, StepClock clock) {
+  config.validate("avoidance controller");
+  impl_ = std::make_unique<Impl>(std::move(robot), static_scene, std::move(config), std::move(clock));
+}
+
+Controller::~Controller() = default;
+Controller::Controller(Controller&&) noexcept = default;
+Controller& Controller::operator=(Controller&&) noexcept = default;
+
+Decision Controller::step(const ControllerInput& input) {
+  try {
+    return impl_->step(input);
+  } catch (const std::exception&) {
+    // Nothing on the step's path is meant to throw; if something does, the arm stops.
+    Decision d;
+    return stop(std::move(d), Reason::kInvalidState);
+  }
+}
+
+const ControllerConfig& Controller::config() const { return impl_->config; }
+const robot::RobotModel& Controller::robot() const { return impl_->robot; }
+
+const char* to_string(Action action) {
+  switch (action) {
+    case Action::kFollow:
+      return "follow";
+    case Action::kNewPath:
+      return "new_path";
+    case Action::kScaleSpeed:
+      return "scale_speed";
+    case Action::kStop:
+      return "stop";
+  }
+  return "stop";
+}
+
+const char* to_string(Reason reason) {
+  switch (reason) {
+    case Reason::kClear:
+      return "clear";
+    case Reason::kPathFree:
+      return "path_free";
+    case Reason::kApproaching:
+      return "approaching";
+    case Reason::kReplanned:
+      return "replanned";
+    case Reason::kTooClose:
+      return "too_close";
+    case Reason::kNoObstacleData:
+      return "no_obstacle_data";
+    case Reason::kUnusableFrame:
+      return "unusable_frame";
+    case Reason::kStaleData:
+      return "stale_data";
+    case Reason::kInvalidState:
+      return "invalid_state";
+    case Reason::kLocalGoalBlocked:
+      return "local_goal_blocked";
+    case Reason::kNoLocalPath:
+      return "no_local_path";
+    case Reason::kDeadlineOverrun:
+      return "deadline_overrun";
+  }
+  return "invalid_state";
+}
+
+}  // namespace veer::avoidance

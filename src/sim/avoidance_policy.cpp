@@ -1,0 +1,88 @@
+// The avoidance controller as a closed-loop policy (`veer simulate --policy avoid`, the default).
+#include "veer/sim/avoidance_policy.hpp"
+
+#include <sstream>
+#include <vector>
+
+#include "veer/avoidance/controller.hpp"
+#include "veer/sim/scenario.hpp"
+
+namespace veer::sim {
+namespace {
+
+Action action_of(avoidance::Action a) {
+  switch (a) {
+    case avoidance::Action::kFollow:
+      return Action::kFollow;
+    case avoidance::Action::kNewPath:
+      return Action::kNewPath;
+    case avoidance::Action::kScaleSpeed:
+      return Action::kScaleSpeed;
+    case avoidance::Action::kStop:
+      return Action::kStop;
+  }
+  return Action::kStop;
+}
+
+std::vector<geometry::PlacedShape> static_shapes(const Scenario& s) {
+  std::vector<geometry::PlacedShape> shapes;
+  s.scene.static_shapes(shapes);
+  return shapes;
+}
+
+}  // namespace
+
+avoidance::ControllerConfig scenario_controller_config(const Scenario& s) {
+  avoidance::ControllerConfig defaults;
+  // The scenario's safe distance sets the scale; the other distances keep their default proportions to it.
+  const double scale = s.safe_distance / defaults.safe_distance_m;
+  defaults.safe_distance_m = s.safe_distance;
+  defaults.stop_distance_m *= scale;
+  defaults.resume_distance_m *= scale;
+  defaults.check_distance_m = s.safe_distance + (defaults.check_distance_m - 0.10);
+  defaults.seed = static_cast<std::uint32_t>(s.seed);
+  const std::string where = s.controller_where.empty() ? s.source + ": controller" : s.controller_where;
+  return avoidance::parse_controller_config(s.controller_yaml, where, defaults);
+}
+
+struct AvoidancePolicy::State {
+  explicit State(const Scenario& s) : controller(s.robot, static_shapes(s), scenario_controller_config(s)) {}
+  avoidance::Controller controller;
+};
+
+AvoidancePolicy::AvoidancePolicy(const Scenario& scenario) : state_(std::make_unique<State>(scenario)) {}
+AvoidancePolicy::~AvoidancePolicy() = default;
+
+Decision AvoidancePolicy::step(const PolicyInput& input) {
+  avoidance::ControllerInput in;
+  in.t_s = input.t_s;
+  in.q = input.q;
+  in.qdot = input.qdot;
+  in.path = &input.trajectory->path();
+  in.path_s = input.trajectory->path_state_at(input.t_s).s;
+  in.obstacles = input.obstacles;
+  in.new_frame = input.new_frame;
+  avoidance::Decision a = state_->controller.step(in);
+
+  Decision d;
+  d.action = action_of(a.action);
+  if (a.path) d.path = std::move(a.path);
+  d.speed_factor = a.speed_factor;
+  std::ostringstream reason;
+  reason << avoidance::to_string(a.reason);
+  if (a.closest) {
+    reason.precision(3);
+    reason << ": link " << a.closest->link << " " << a.closest->distance << " m from obstacle " << a.closest->obstacle;
+    d.closest = ClosestPair{a.closest->p_arm_W, a.closest->p_obstacle_W, a.closest->distance, a.closest->shape,
+                            a.closest->obstacle};
+  }
+  d.reason = reason.str();
+  d.collision_predicted = a.predicted.has_value();
+  d.stages = {{"monitor", a.times.monitor_s},
+              {"path_check", a.times.path_check_s},
+              {"local_goal", a.times.local_goal_s},
+              {"replan", a.times.replan_s}};
+  return d;
+}
+
+}  // namespace veer::sim

@@ -1,0 +1,9 @@
+veer_add_test(avoidance_test
+  SOURCES
+    controller_config_test.cpp
+    static_obstacles_test.cpp
+    obstacle_checker_test.cpp
+    controller_test.cpp
+  DEPS veer::avoidance)
+# Reuses the collision tests' voxel boxes and dense ground truth.
+target_include_directories(avoidance_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/collision)

@@ -1,0 +1,350 @@
+// The controller's decisions on Baxter's left arm: re-planning around a blocking obstacle (checked against dense
+// ground truth), every fail-safe fallback, resuming, and determinism.
+#include "veer/avoidance/controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "collision_test_support.hpp"
+#include "veer/avoidance/static_obstacles.hpp"
+#include "veer/error.hpp"
+#include "veer/robot/baxter.hpp"
+#include "veer/robot/motion_bound.hpp"
+
+namespace veer::avoidance {
+namespace {
+
+using Eigen::Vector3d;
+using Eigen::VectorXd;
+
+constexpr double kResolution = 0.01;
+
+VectorXd arm(double s0) {
+  VectorXd q(7);
+  q << s0, 0.0, 0.0, 0.3, 0.0, 0.3, 0.0;
+  return q;
+}
+
+// Generous planning budget: sanitizer builds are slow, and the planner stops at its first solution anyway.
+ControllerConfig test_config() {
+  ControllerConfig c;
+  c.plan_budget_s = 5.0;
+  c.deadline_s = 0.0;
+  return c;
+}
+
+struct Fixture {
+  robot::RobotModel robot = robot::baxter_arm(robot::BaxterArm::kLeft);
+  robot::MotionBound bound{robot.chain, robot.collision};
+  // The global path: a horizontal sweep of the outstretched arm about the shoulder.
+  planning::JointPath path{{arm(-0.6), arm(0.6)}};
+
+  [[nodiscard]] Vector3d hand_at(const VectorXd& q) const {
+    robot::LinkPoses poses(robot.chain);
+    robot::forward_kinematics(robot.chain, std::span<const double>(q.data(), 7), poses);
+    const auto& s = robot.collision.shapes.back();
+    return (poses.X_WL[s.link] * s.X_LS).translation();
+  }
+  // A cube of whole voxels, `size` metres, centred on the hand's position at arc length s of the path.
+  [[nodiscard]] test::VoxelBox cube_at(double s, double size) const {
+    const Vector3d c = hand_at(path.at(s));
+    return test::voxel_box(c - Vector3d::Constant(size / 2), c + Vector3d::Constant(size / 2), kResolution);
+  }
+};
+
+// The controller's input for the arm at rest at arc length s of `path`, at time t (spans into q and qdot).
+struct Step {
+  Step(const planning::JointPath& path, double s, const perception::ObstacleSet* set, double t = 0.0)
+      : q(path.at(s)), qdot(VectorXd::Zero(path.dimension())) {
+    input.t_s = t;
+    input.q = std::span<const double>(q.data(), static_cast<std::size_t>(q.size()));
+    input.qdot = std::span<const double>(qdot.data(), static_cast<std::size_t>(qdot.size()));
+    input.path = &path;
+    input.path_s = s;
+    input.obstacles = set;
+    input.new_frame = true;
+  }
+  Step(const Step&) = delete;
+  Step& operator=(const Step&) = delete;
+  VectorXd q;
+  VectorXd qdot;
+  ControllerInput input;
+};
+
+Decision step_at(Controller& c, const planning::JointPath& path, double s, const perception::ObstacleSet* set,
+                 double t = 0.0) {
+  const Step st(path, s, set, t);
+  return c.step(st.input);
+}
+
+TEST(Controller, FollowsWhenNothingIsNear) {
+  Fixture f;
+  const test::VoxelBox far = test::voxel_box(Vector3d(2.0, 2.0, 2.0), Vector3d(2.1, 2.1, 2.1), kResolution);
+  const auto set = test::make_obstacles(std::span(&far, 1), kResolution);
+  Controller c(f.robot, {}, test_config());
+  const Decision d = step_at(c, f.path, 0.0, &set);
+  EXPECT_EQ(d.action, Action::kFollow);
+  EXPECT_EQ(d.reason, Reason::kClear);
+  EXPECT_FALSE(d.path_checked);
+  ASSERT_TRUE(d.closest.has_value());
+  EXPECT_GT(d.closest->distance, c.config().check_distance_m);
+}
+
+TEST(Controller, ObstacleBehindTheArmOnlySlowsItDown) {
+  Fixture f;
+  // A cube where the hand was 0.15 rad ago: near, but the rest of the sweep moves away from it.
+  const double s = 0.4;
+  const test::VoxelBox behind = f.cube_at(s - 0.2, 0.06);
+  const auto set = test::make_obstacles(std::span(&behind, 1), kResolution);
+  Controller c(f.robot, {}, test_config());
+  const Decision d = step_at(c, f.path, s, &set);
+  EXPECT_TRUE(d.path_checked);
+  EXPECT_FALSE(d.predicted.has_value());
+  ASSERT_TRUE(d.closest.has_value());
+  if (d.closest->distance < c.config().safe_distance_m) {
+    EXPECT_EQ(d.action, Action::kScaleSpeed);
+    EXPECT_EQ(d.reason, Reason::kApproaching);
+    EXPECT_GT(d.speed_factor, 0.0);
+    EXPECT_LT(d.speed_factor, 1.0);
+  } else {
+    EXPECT_EQ(d.action, Action::kFollow);
+    EXPECT_EQ(d.reason, Reason::kPathFree);
+  }
+}
+
+TEST(Controller, BlockedPathIsReplannedAroundTheObstacleAndRejoinsTheGlobalPath) {
+  Fixture f;
+  const double s_obstacle = 0.6;  // the middle of the sweep
+  const test::VoxelBox cube = f.cube_at(s_obstacle, 0.08);
+  const auto set = test::make_obstacles(std::span(&cube, 1), kResolution);
+  Controller c(f.robot, {}, test_config());
+  const double s_arm = 0.3;
+  const Decision d = step_at(c, f.path, s_arm, &set);
+
+  ASSERT_EQ(d.action, Action::kNewPath) << to_string(d.reason);
+  EXPECT_EQ(d.reason, Reason::kReplanned);
+  ASSERT_TRUE(d.predicted.has_value());
+  EXPECT_GT(d.predicted->s, s_arm);
+  EXPECT_LT(d.predicted->s, s_obstacle);
+  EXPECT_TRUE(d.replan_attempted);
+  ASSERT_TRUE(d.path.has_value());
+  const planning::JointPath& p = *d.path;
+  EXPECT_EQ(p.front(), f.path.at(s_arm)) << "the new path starts exactly where the arm is";
+  EXPECT_EQ(p.back(), f.path.back()) << "and ends at the global goal";
+
+  // It rejoins the global path: its last part lies on the global path beyond the predicted collision.
+  const planning::PathPosition rejoin = f.path.closest_position(p.waypoint(p.waypoint_count() - 2));
+  const double s_rejoin = f.path.arc_length(rejoin);
+  EXPECT_LT((f.path.at(rejoin) - p.waypoint(p.waypoint_count() - 2)).norm(), 1e-9);
+  EXPECT_GT(s_rejoin, d.predicted->s);
+
+  // Dense ground truth: no configuration of the new path touches the cube, at a clearance of at least the one
+  // required of it less the dense sampling's resolution.
+  const geometry::PlacedShape truth_shape = cube.shape(kResolution);
+  const test::DenseTruth truth = test::dense_truth(f.robot.chain, f.robot.collision, f.bound, p.waypoints(),
+                                                   std::span(&truth_shape, 1), 0.0, 5e-4, /*stop_at_first=*/false);
+  EXPECT_FALSE(truth.collides) << "first contact at s=" << truth.first_s;
+  ASSERT_TRUE(d.closest.has_value());
+  const double required = std::min(c.config().safe_distance_m, d.closest->distance - 0.005);
+  EXPECT_GT(truth.min_clearance, required - 5e-4) << "dense samples: " << truth.samples;
+
+  // Following the new path from the arm, the path check finds it free.
+  const Decision next = step_at(c, p, 0.0, &set);
+  EXPECT_NE(next.action, Action::kStop) << to_string(next.reason);
+  EXPECT_NE(next.action, Action::kNewPath);
+}
+
+TEST(Controller, ReplannedPathKeepsClearOfTheStaticScene) {
+  Fixture f;
+  const test::VoxelBox cube = f.cube_at(0.6, 0.08);
+  const auto set = test::make_obstacles(std::span(&cube, 1), kResolution);
+  // A plate just above the hand's sweep: going over the cube is blocked, the path must go around or under.
+  const Vector3d hand = f.hand_at(f.path.at(0.6));
+  geometry::PlacedShape plate{geometry::Box::from_size(Vector3d(0.4, 0.4, 0.02))};
+  plate.X_WS.translation() = Vector3d(hand.x(), hand.y(), hand.z() + 0.15);
+  Controller c(f.robot, std::span(&plate, 1), test_config());
+  const Decision d = step_at(c, f.path, 0.3, &set);
+  ASSERT_EQ(d.action, Action::kNewPath) << to_string(d.reason);
+  const test::DenseTruth truth = test::dense_truth(f.robot.chain, f.robot.collision, f.bound, d.path->waypoints(),
+                                                   std::span(&plate, 1), 0.0, 5e-4, false);
+  EXPECT_FALSE(truth.collides) << "touches the static plate at s=" << truth.first_s;
+  const geometry::PlacedShape cube_shape = cube.shape(kResolution);
+  EXPECT_FALSE(test::dense_truth(f.robot.chain, f.robot.collision, f.bound, d.path->waypoints(),
+                                 std::span(&cube_shape, 1), 0.0, 5e-4)
+                   .collides);
+}
+
+TEST(Controller, SameSeedSameDecisions) {
+  Fixture f;
+  const test::VoxelBox cube = f.cube_at(0.6, 0.08);
+  const auto set = test::make_obstacles(std::span(&cube, 1), kResolution);
+  for (std::uint32_t seed : {1u, 7u}) {
+    ControllerConfig config = test_config();
+    config.seed = seed;
+    Controller a(f.robot, {}, config);
+    Controller b(f.robot, {}, config);
+    for (double s : {0.2, 0.3, 0.35}) {
+      const Decision da = step_at(a, f.path, s, &set);
+      const Decision db = step_at(b, f.path, s, &set);
+      ASSERT_EQ(da.action, db.action) << "seed " << seed << " s " << s;
+      EXPECT_EQ(da.reason, db.reason) << "seed " << seed << " s " << s;
+      ASSERT_EQ(da.path.has_value(), db.path.has_value());
+      if (da.path) {
+        ASSERT_EQ(da.path->waypoint_count(), db.path->waypoint_count()) << "seed " << seed;
+        for (int i = 0; i < da.path->waypoint_count(); ++i) {
+          EXPECT_EQ(da.path->waypoint(i), db.path->waypoint(i)) << "seed " << seed << " waypoint " << i;
+        }
+      }
+    }
+  }
+}
+
+TEST(Controller, NoObstacleDataStops) {
+  Fixture f;
+  Controller c(f.robot, {}, test_config());
+  const Decision d = step_at(c, f.path, 0.0, nullptr);
+  EXPECT_EQ(d.action, Action::kStop);
+  EXPECT_EQ(d.reason, Reason::kNoObstacleData);
+  EXPECT_EQ(d.speed_factor, 0.0);
+}
+
+TEST(Controller, UnusableFrameStopsAndAUsableOneResumes) {
+  Fixture f;
+  perception::ObstacleSet blind;
+  blind.status = perception::FrameStatus::kNoValidPoints;  // empty, but not "no obstacles"
+  Controller c(f.robot, {}, test_config());
+  Decision d = step_at(c, f.path, 0.0, &blind);
+  EXPECT_EQ(d.action, Action::kStop);
+  EXPECT_EQ(d.reason, Reason::kUnusableFrame);
+  perception::ObstacleSet empty;
+  empty.status = perception::FrameStatus::kOk;
+  d = step_at(c, f.path, 0.0, &empty);
+  EXPECT_EQ(d.action, Action::kFollow);
+  EXPECT_EQ(d.reason, Reason::kClear);
+}
+
+TEST(Controller, StaleDataStops) {
+  Fixture f;
+  perception::ObstacleSet empty;
+  empty.status = perception::FrameStatus::kOk;
+  empty.timestamp_s = 1.0;
+  Controller c(f.robot, {}, test_config());
+  EXPECT_EQ(step_at(c, f.path, 0.0, &empty, 1.0 + 0.9 * c.config().stale_timeout_s).action, Action::kFollow);
+  const Decision d = step_at(c, f.path, 0.0, &empty, 1.0 + 1.1 * c.config().stale_timeout_s);
+  EXPECT_EQ(d.action, Action::kStop);
+  EXPECT_EQ(d.reason, Reason::kStaleData);
+  // A NaN frame time is never fresh.
+  empty.timestamp_s = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(step_at(c, f.path, 0.0, &empty, 1.0).reason, Reason::kStaleData);
+}
+
+TEST(Controller, TooCloseStopsAndResumesOnlyBeyondTheResumeDistance) {
+  Fixture f;
+  Controller c(f.robot, {}, test_config());
+  const ControllerConfig& cfg = c.config();
+  const Vector3d hand = f.hand_at(f.path.at(0.0));
+  const double hand_radius = 0.1;  // beyond the hand shape's extent in -z
+  // Boxes below the hand at decreasing heights: the measured clearance decides, not the box position.
+  const auto below = [&](double gap) {
+    return test::voxel_box(hand - Vector3d(0.05, 0.05, hand_radius + gap + 0.05),
+                           hand - Vector3d(-0.05, -0.05, hand_radius + gap), kResolution);
+  };
+  const auto decide = [&](double gap) {
+    const test::VoxelBox box = below(gap);
+    const auto set = test::make_obstacles(std::span(&box, 1), kResolution);
+    return step_at(c, f.path, 0.0, &set);
+  };
+  // Walk the gap down until the arm stops, then up again until it resumes.
+  double gap = 0.3;
+  Decision d = decide(gap);
+  while (d.action != Action::kStop && gap > -0.1) d = decide(gap -= 0.005);
+  ASSERT_EQ(d.reason, Reason::kTooClose);
+  ASSERT_TRUE(d.closest.has_value());
+  EXPECT_LT(d.closest->distance, cfg.stop_distance_m);
+  EXPECT_GT(d.closest->distance, cfg.stop_distance_m - 0.02);
+  while (d.action == Action::kStop && gap < 0.5) {
+    d = decide(gap += 0.005);
+    if (d.action == Action::kStop) {
+      ASSERT_EQ(d.reason, Reason::kTooClose);
+      EXPECT_LT(d.closest->distance, cfg.resume_distance_m) << "stopped beyond the resume distance";
+    }
+  }
+  ASSERT_TRUE(d.closest.has_value());
+  EXPECT_GE(d.closest->distance, cfg.resume_distance_m);
+}
+
+TEST(Controller, ObstacleOnTheGoalStopsAndWaits) {
+  Fixture f;
+  const test::VoxelBox on_goal = f.cube_at(f.path.length(), 0.08);
+  const auto set = test::make_obstacles(std::span(&on_goal, 1), kResolution);
+  Controller c(f.robot, {}, test_config());
+  const Decision d = step_at(c, f.path, f.path.length() - 0.3, &set);
+  EXPECT_EQ(d.action, Action::kStop);
+  EXPECT_EQ(d.reason, Reason::kLocalGoalBlocked);
+  ASSERT_TRUE(d.predicted.has_value());
+  EXPECT_FALSE(d.replan_attempted) << "no re-plan towards a blocked goal";
+}
+
+TEST(Controller, NoLocalPathWithinTheBudgetStopsAndRetriesOnTheNextFrame) {
+  Fixture f;
+  const test::VoxelBox cube = f.cube_at(0.6, 0.08);
+  const auto set = test::make_obstacles(std::span(&cube, 1), kResolution);
+  ControllerConfig config = test_config();
+  config.plan_max_iterations = 1;  // the straight motion to the local goal is blocked; one iteration cannot solve
+  Controller c(f.robot, {}, config);
+  Decision d = step_at(c, f.path, 0.3, &set);
+  EXPECT_EQ(d.action, Action::kStop);
+  EXPECT_EQ(d.reason, Reason::kNoLocalPath);
+  EXPECT_TRUE(d.replan_attempted);
+  // The same frame again: not retried (the budget would be spent for the same answer), still a stop.
+  Step again(f.path, 0.3, &set);
+  again.input.new_frame = false;
+  d = c.step(again.input);
+  EXPECT_EQ(d.reason, Reason::kNoLocalPath);
+  EXPECT_FALSE(d.replan_attempted);
+  // A new frame: retried.
+  d = step_at(c, f.path, 0.3, &set);
+  EXPECT_TRUE(d.replan_attempted);
+}
+
+TEST(Controller, DeadlineOverrunStops) {
+  Fixture f;
+  perception::ObstacleSet empty;
+  empty.status = perception::FrameStatus::kOk;
+  double now = 0.0;
+  ControllerConfig config = test_config();
+  config.deadline_s = 0.05;
+  Controller c(f.robot, {}, config, [&now] { return now += 0.1; });  // every clock reading 0.1 s later
+  const Decision d = step_at(c, f.path, 0.0, &empty);
+  EXPECT_EQ(d.action, Action::kStop);
+  EXPECT_EQ(d.reason, Reason::kDeadlineOverrun);
+  EXPECT_GT(d.times.total_s, config.deadline_s);
+}
+
+TEST(Controller, InvalidRobotStateStops) {
+  Fixture f;
+  perception::ObstacleSet empty;
+  empty.status = perception::FrameStatus::kOk;
+  Controller c(f.robot, {}, test_config());
+  Step nan(f.path, 0.0, &empty);
+  nan.q[2] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(c.step(nan.input).reason, Reason::kInvalidState);
+  Step short_q(f.path, 0.0, &empty);
+  short_q.input.q = short_q.input.q.subspan(0, 6);
+  EXPECT_EQ(c.step(short_q.input).reason, Reason::kInvalidState);
+  Step no_path(f.path, 0.0, &empty);
+  no_path.input.path = nullptr;
+  EXPECT_EQ(c.step(no_path.input).reason, Reason::kInvalidState);
+}
+
+TEST(Controller, RefusesInvalidSettings) {
+  Fixture f;
+  ControllerConfig config;
+  config.stop_distance_m = 0.2;  // above the safe distance
+  EXPECT_THROW(Controller(f.robot, {}, config), veer::InputError);
+}
+
+}  // namespace
+}  // namespace veer::avoidance
