@@ -76,7 +76,7 @@ struct Controller::Impl {
         monitor(robot.chain, robot.collision),
         paths(robot.chain, robot.collision),
         checker(robot.chain, robot.collision, static_obstacle_set(statics)),
-        planner(joint_bounds(robot.chain), planner_options(config)),
+        limits(joint_bounds(robot.chain)),
         arc_per_metre(metres_to_arc_length(paths.motion_bound())),
         q(robot.chain.dof()) {
     if (!clock) throw InputError("avoidance controller: no clock given");
@@ -86,6 +86,7 @@ struct Controller::Impl {
   void measure_closest(Decision& d);
   void check_and_avoid(const ControllerInput& in, double distance, Decision& d);
   void replan(const ControllerInput& in, const collision::PathCheckResult& hit, double required, Decision& d);
+  bool evade(const ControllerInput& in, double distance, Decision& d);
   [[nodiscard]] double elapsed_since(double t0) const { return clock() - t0; }
 
   robot::RobotModel robot;
@@ -94,7 +95,7 @@ struct Controller::Impl {
   collision::DistanceMonitor monitor;
   collision::PathChecker paths;
   ObstacleChecker checker;
-  planning::LocalPlanner planner;
+  planning::JointBounds limits;
   double arc_per_metre;
   Eigen::VectorXd q;
   const perception::ObstacleSet* seen{nullptr};  // the newest set, which the monitor measures
@@ -182,7 +183,10 @@ Decision Controller::Impl::step(const ControllerInput& in) {
   }
 
   if (distance < config.stop_distance_m) stopped_close = true;
-  if (stopped_close && distance < config.resume_distance_m) return finish(stop(std::move(d), Reason::kTooClose));
+  if (stopped_close && distance < config.resume_distance_m) {
+    if (!evade(in, distance, d)) d = stop(std::move(d), Reason::kTooClose);
+    return finish(std::move(d));
+  }
   stopped_close = false;
 
   // Moving obstacles are looked at earlier: as far as the fastest of them gets within the prediction horizon.
@@ -195,6 +199,72 @@ Decision Controller::Impl::step(const ControllerInput& in) {
   }
   check_and_avoid(in, distance, d);
   return finish(std::move(d));
+}
+
+// Stopping is safe only where no obstacle is coming. When the arm's own configuration is within the safe
+// distance of where the obstacles may be (the swept volumes of moving ones, the hulls of still ones), it steps
+// aside: to the candidate nearby configuration (each joint moved by +-0.25 or +-0.5 rad, or back along the
+// path) with the most clearance from where the obstacles may be, at least the safe distance, reached by a
+// straight motion proven to keep the clearance the arm has now (less the slack) from the obstacles where they
+// are and the static clearance; then back to here and on along the path, re-checked every step.
+bool Controller::Impl::evade(const ControllerInput& in, double distance, Decision& d) {
+  if (!config.evade || !in.new_frame) return false;
+  const double threat = checker.dynamic_clearance(q);
+  if (!(threat < config.safe_distance_m)) return false;
+  const planning::JointPath& path = *in.path;
+  planning::PathPosition here;
+  try {
+    here = std::isnan(in.path_s) ? path.closest_position(q) : path.position_at(in.path_s);
+  } catch (const InputError&) {
+    return false;
+  }
+  const double t_evade = clock();
+  const double s_here = path.arc_length(here);
+  std::vector<Eigen::VectorXd> candidates;
+  for (double back : {0.15, 0.3, 0.5}) {
+    if (s_here - back > 0.0) candidates.push_back(path.at(s_here - back));
+  }
+  for (int j = 0; j < q.size(); ++j) {
+    for (double delta : {0.25, -0.25, 0.5, -0.5}) {
+      Eigen::VectorXd c = q;
+      c[j] += delta;
+      if (robot.chain.within_limits(std::span<const double>(c.data(), static_cast<std::size_t>(c.size())))) {
+        candidates.push_back(std::move(c));
+      }
+    }
+  }
+  checker.set_requirements(0.0, config.obstacle_margin_m, 0.0);
+  std::vector<std::pair<double, int>> ranked;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const double c = checker.dynamic_clearance(candidates[i]);
+    if (c >= config.safe_distance_m) ranked.emplace_back(-c, static_cast<int>(i));
+  }
+  std::sort(ranked.begin(), ranked.end());
+  // The motion itself is checked against the obstacles where they are now.
+  const double static_here = checker.static_clearance(q);
+  checker.set_obstacles(seen);
+  checker.set_requirements(std::max(0.0, distance - kClearanceSlack), config.obstacle_margin_m,
+                           std::max(0.0, std::min(config.static_clearance_m, static_here - 1e-3)));
+  checker.set_use_octree(config.use_octree);
+  int chosen = -1;
+  for (const auto& [negative_clearance, i] : ranked) {
+    if (checker.static_clearance(candidates[static_cast<std::size_t>(i)]) < 0.0) continue;
+    if (checker.is_motion_valid(q, candidates[static_cast<std::size_t>(i)])) {
+      chosen = i;
+      break;
+    }
+  }
+  checker.set_obstacles(ahead);
+  d.times.replan_s += elapsed_since(t_evade);
+  if (chosen < 0) return false;
+  std::vector<Eigen::VectorXd> waypoints = {q, candidates[static_cast<std::size_t>(chosen)], q};
+  const planning::JointPath rest = path.sub_path(here);
+  waypoints.insert(waypoints.end(), rest.waypoints().begin() + 1, rest.waypoints().end());
+  d.path.emplace(std::move(waypoints));
+  d.action = Action::kNewPath;
+  d.reason = Reason::kEvading;
+  d.speed_factor = 1.0;
+  return true;
 }
 
 void Controller::Impl::check_and_avoid(const ControllerInput& in, double distance, Decision& d) {
@@ -291,6 +361,12 @@ void Controller::Impl::replan(const ControllerInput& in, const collision::PathCh
   checker.set_requirements(required, config.obstacle_margin_m, static_required);
   checker.set_use_octree(config.use_octree && ahead == seen);
   checker.set_max_checks(config.max_path_checks);
+  // The region the local path may use: the box of here and the local goal, grown, within the joint limits.
+  planning::JointBounds region{q.cwiseMin(goal.q).array() - config.plan_region_rad,
+                               q.cwiseMax(goal.q).array() + config.plan_region_rad};
+  region.lower = region.lower.cwiseMax(limits.lower);
+  region.upper = region.upper.cwiseMin(limits.upper);
+  planning::LocalPlanner planner(std::move(region), planner_options(config));
   const planning::PlanResult plan = planner.plan(q, goal.q, checker, checker, config.seed);
   bool spliced = false;
   if (plan.status == planning::PlanStatus::kSolved && plan.path) {
@@ -365,6 +441,8 @@ const char* to_string(Reason reason) {
       return "approaching";
     case Reason::kReplanned:
       return "replanned";
+    case Reason::kEvading:
+      return "evading";
     case Reason::kTooClose:
       return "too_close";
     case Reason::kNoObstacleData:

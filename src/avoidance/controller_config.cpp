@@ -75,6 +75,7 @@ void ControllerConfig::validate(const std::string& where) const {
   bool known = false;
   for (const std::string& name : planning::available_planners()) known = known || name == planner;
   check(known, where, "planner", "unknown planner '" + planner + "'");
+  check(std::isfinite(plan_region_rad) && plan_region_rad > 0.0, where, "plan_region", "must be > 0");
   check(std::isfinite(plan_budget_s) && plan_budget_s > 0.0, where, "plan_budget", "must be > 0");
   check(plan_max_iterations >= 0, where, "plan_max_iterations", "must be >= 0");
   check(shortcut_attempts >= 0, where, "shortcut_attempts", "must be >= 0");
@@ -114,6 +115,7 @@ ControllerConfig parse_controller_config(const std::string& yaml_text, const std
       {"local_goal_resolution", real(c.local_goal_resolution)},
       {"resume_distance", real(c.resume_distance_m)},
       {"min_speed_factor", real(c.min_speed_factor)},
+      {"plan_region", real(c.plan_region_rad)},
       {"plan_budget", real(c.plan_budget_s)},
       {"stale_timeout", real(c.stale_timeout_s)},
       {"deadline", real(c.deadline_s)},
@@ -142,6 +144,7 @@ ControllerConfig parse_controller_config(const std::string& yaml_text, const std
          check(v >= 0 && v <= std::numeric_limits<std::uint32_t>::max(), where, name, "must be in [0, 2^32)");
          c.seed = static_cast<std::uint32_t>(v);
        }},
+      {"evade", [&](const YAML::Node& n, const std::string& name) { c.evade = boolean(n, where, name); }},
       {"use_octree", [&](const YAML::Node& n, const std::string& name) { c.use_octree = boolean(n, where, name); }},
   };
   for (const auto& kv : root) {

@@ -3,6 +3,7 @@ veer_add_test(avoidance_test
     controller_config_test.cpp
     static_obstacles_test.cpp
     obstacle_checker_test.cpp
+    obstacle_motion_test.cpp
     controller_test.cpp
   DEPS veer::avoidance)
 # Reuses the collision tests' voxel boxes and dense ground truth.

@@ -35,7 +35,8 @@ TEST(ControllerConfig, ReadsEveryField) {
       "{safe_distance: 0.2, stop_distance: 0.05, check_distance: 0.5, obstacle_margin: 0.02, static_clearance: 0,"
       " local_goal_margin: 0.1, local_goal_resolution: 0.05, resume_distance: 0.08, min_speed_factor: 0.5,"
       " planner: BiTRRT, plan_budget: 0.05, plan_max_iterations: 500, shortcut_attempts: 10, seed: 42,"
-      " use_octree: false, stale_timeout: 0.5, deadline: 0, max_path_checks: 100}",
+      " use_octree: false, evade: true, prediction_horizon: 0.3, min_tracked_speed: 0.2,"
+      " plan_region: 0.7, stale_timeout: 0.5, deadline: 0, max_path_checks: 100}",
       "x");
   EXPECT_EQ(c.safe_distance_m, 0.2);
   EXPECT_EQ(c.stop_distance_m, 0.05);
@@ -52,6 +53,10 @@ TEST(ControllerConfig, ReadsEveryField) {
   EXPECT_EQ(c.shortcut_attempts, 10);
   EXPECT_EQ(c.seed, 42u);
   EXPECT_FALSE(c.use_octree);
+  EXPECT_TRUE(c.evade);
+  EXPECT_EQ(c.prediction_horizon_s, 0.3);
+  EXPECT_EQ(c.min_tracked_speed_mps, 0.2);
+  EXPECT_EQ(c.plan_region_rad, 0.7);
   EXPECT_EQ(c.stale_timeout_s, 0.5);
   EXPECT_EQ(c.deadline_s, 0.0);
   EXPECT_EQ(c.max_path_checks, 100);

@@ -275,6 +275,38 @@ TEST(Controller, TooCloseStopsAndResumesOnlyBeyondTheResumeDistance) {
   EXPECT_GE(d.closest->distance, cfg.resume_distance_m);
 }
 
+TEST(Controller, TooCloseToAStillObstacleStepsAsideToTheSafeDistance) {
+  Fixture f;
+  ControllerConfig config = test_config();
+  config.evade = true;
+  Controller c(f.robot, {}, config);
+  const Vector3d hand = f.hand_at(f.path.at(0.0));
+  // A box 2 cm below the hand's shape (within the stop distance).
+  const test::VoxelBox box =
+      test::voxel_box(hand - Vector3d(0.05, 0.05, 0.2), hand - Vector3d(-0.05, -0.05, 0.095), kResolution);
+  const auto set = test::make_obstacles(std::span(&box, 1), kResolution);
+  const Decision d = step_at(c, f.path, 0.0, &set);
+  ASSERT_TRUE(d.closest.has_value());
+  ASSERT_LT(d.closest->distance, c.config().stop_distance_m) << "the set-up must put the box within the stop distance";
+  ASSERT_EQ(d.action, Action::kNewPath) << to_string(d.reason);
+  EXPECT_EQ(d.reason, Reason::kEvading);
+  ASSERT_GE(d.path->waypoint_count(), 3);
+  EXPECT_EQ(d.path->front(), f.path.at(0.0));
+  EXPECT_EQ(d.path->back(), f.path.back());
+  // The step aside ends at the safe distance (brute force, the box grown by the obstacle margin) and gets
+  // there without coming closer than the arm was (dense ground truth).
+  const geometry::PlacedShape shape = box.shape(kResolution);
+  robot::LinkPoses poses(f.robot.chain);
+  const VectorXd aside = d.path->waypoint(1);
+  robot::forward_kinematics(f.robot.chain, std::span<const double>(aside.data(), 7), poses);
+  EXPECT_GE(test::brute_force_distance(f.robot.collision, poses, std::span(&shape, 1), c.config().obstacle_margin_m),
+            c.config().safe_distance_m - 1e-6);
+  const std::array<VectorXd, 2> motion = {d.path->front(), aside};
+  const test::DenseTruth truth = test::dense_truth(f.robot.chain, f.robot.collision, f.bound, motion,
+                                                   std::span(&shape, 1), c.config().obstacle_margin_m, 5e-4, false);
+  EXPECT_GT(truth.min_clearance, d.closest->distance - 0.005 - 5e-4);
+}
+
 TEST(Controller, ObstacleOnTheGoalStopsAndWaits) {
   Fixture f;
   const test::VoxelBox on_goal = f.cube_at(f.path.length(), 0.08);

@@ -41,6 +41,10 @@ struct ControllerConfig {
   double min_speed_factor{0.25};
   /// OMPL planner of the local re-plan (`planner`, e.g. RRTConnect).
   std::string planner{"RRTConnect"};
+  /// The local re-plan samples only joint values within this much (`plan_region`, rad, > 0) of the box spanned
+  /// by the arm's configuration and the local goal (clipped to the joint limits): local paths stay local,
+  /// short and quick to find, instead of wandering through the whole joint space.
+  double plan_region_rad{0.5};
   /// Wall-clock budget of one local re-plan (`plan_budget`, s, > 0).
   double plan_budget_s{0.020};
   /// Cap on planner iterations (`plan_max_iterations`, >= 0, 0 = none): makes re-plans independent of the
@@ -50,6 +54,10 @@ struct ControllerConfig {
   int shortcut_attempts{48};
   /// Seed of the re-planner (`seed`): same inputs and seed, same decisions.
   std::uint32_t seed{1};
+  /// Step aside instead of holding a protective stop while too close (`evade`; see Reason::kEvading), tried once
+  /// per new frame. Off by default: on the scenario suite it frees arms stopped next to a still obstacle but
+  /// makes others oscillate between stepping aside and stopping (docs/avoidance.md).
+  bool evade{false};
   /// Confirm hull contacts against the octree's voxels with FCL (`use_octree`).
   bool use_octree{true};
   /// No usable frame for longer than this (`stale_timeout`, s, > 0): the data is stale and the arm stops.

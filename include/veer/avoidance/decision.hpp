@@ -18,12 +18,15 @@ enum class Action {
 /// Name of an action: "follow", "new_path", "scale_speed", "stop".
 [[nodiscard]] const char* to_string(Action action);
 
-/// Why the controller decided what it did. Every reason but the first three and kReplanned leads to a stop.
+/// Why the controller decided what it did. Every reason after kEvading leads to a stop.
 enum class Reason {
-  kClear,             ///< no obstacle within the check distance (follow)
-  kPathFree,          ///< an obstacle is near but the path ahead keeps the required clearance (follow)
-  kApproaching,       ///< closer than the safe distance on a free path (scale speed)
-  kReplanned,         ///< a collision was predicted and a local path around it was found (new path)
+  kClear,        ///< no obstacle within the check distance (follow)
+  kPathFree,     ///< an obstacle is near but the path ahead keeps the required clearance (follow)
+  kApproaching,  ///< closer than the safe distance on a free path (scale speed)
+  kReplanned,    ///< a collision was predicted and a local path around it was found (new path)
+  /// Stopping would leave the arm where an obstacle is (or is coming): it steps aside to a nearby configuration
+  /// that keeps the safe distance from where the obstacles may be, then resumes its path (new path).
+  kEvading,
   kTooClose,          ///< closer than the stop distance, or not yet back beyond the resume distance (stop)
   kNoObstacleData,    ///< no frame has been processed yet (stop)
   kUnusableFrame,     ///< the newest frame could not be used, e.g. a blind sensor (stop)
