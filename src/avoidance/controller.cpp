@@ -24,6 +24,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // The path ahead must keep at least the clearance the arm has now minus this slack (m), so that the check
 // does not flag the arm's own configuration when it is already inside the safe distance.
 constexpr double kClearanceSlack = 0.005;
+// A path is abandoned only when it comes this much (m) closer than a re-plan must keep: hysteresis, so that a
+// fresh local path that runs along its required clearance is not re-planned on the next frame's noise.
+constexpr double kCheckHysteresis = 0.01;
+// A step aside that cannot reach the safe distance must at least gain this much clearance (m).
+constexpr double kEvasionGain = 0.03;
 
 planning::JointBounds joint_bounds(const robot::KinematicChain& chain) {
   planning::JointBounds b{Eigen::VectorXd(chain.dof()), Eigen::VectorXd(chain.dof())};
@@ -87,6 +92,9 @@ struct Controller::Impl {
   void check_and_avoid(const ControllerInput& in, double distance, Decision& d);
   void replan(const ControllerInput& in, const collision::PathCheckResult& hit, double required, Decision& d);
   bool evade(const ControllerInput& in, double distance, Decision& d);
+  void rejoin(const ControllerInput& in, double distance, Decision& d);
+  [[nodiscard]] bool on_issued_path(const planning::JointPath& path) const;
+  void issue(Decision& d, std::vector<Eigen::VectorXd> waypoints, Reason reason);
   [[nodiscard]] double elapsed_since(double t0) const { return clock() - t0; }
 
   robot::RobotModel robot;
@@ -104,6 +112,9 @@ struct Controller::Impl {
   const perception::ObstacleSet* ahead{nullptr};  // what the path ahead is checked against: seen or swept
   double obstacle_speed{0.0};                     // fastest tracked obstacle of the newest frame, m/s
   bool stopped_close{false};                      // latched by kTooClose until the resume distance
+  Eigen::VectorXd evasion_target;                 // where the last step aside goes (empty: none)
+  double evasion_clearance{0.0};                  // its clearance from where the obstacles may be, when chosen
+  std::vector<Eigen::VectorXd> issued;            // waypoints of the last path this controller issued
   // A failed re-plan is not retried until a new frame arrives or the arm is on another path.
   bool plan_failed{false};
   const planning::JointPath* failed_path{nullptr};
@@ -195,10 +206,59 @@ Decision Controller::Impl::step(const ControllerInput& in) {
     d.action = Action::kFollow;
     d.reason = Reason::kClear;
     d.speed_factor = 1.0;
+    rejoin(in, distance, d);
     return finish(std::move(d));
   }
   check_and_avoid(in, distance, d);
+  if (d.action == Action::kFollow) rejoin(in, distance, d);
+  if (d.action == Action::kStop && (d.reason == Reason::kLocalGoalBlocked || d.reason == Reason::kNoLocalPath)) {
+    (void)evade(in, distance, d);
+  }
   return finish(std::move(d));
+}
+
+// On a path this controller made (a local re-plan or a step aside), once the way is free: go straight to the
+// farthest later waypoint (of the last few) that a proven-free motion reaches, instead of every detour the
+// path still has. Tried once per frame; the global path itself is never shortcut (its waypoints are the user's).
+void Controller::Impl::rejoin(const ControllerInput& in, double distance, Decision& d) {
+  const planning::JointPath& path = *in.path;
+  if (!in.new_frame || std::isnan(in.path_s) || !on_issued_path(path)) return;
+  const int next = path.position_at(in.path_s).segment + 1;  // the waypoint the arm is heading to
+  if (path.waypoint_count() - next < 2) return;
+  const double t_rejoin = clock();
+  checker.set_requirements(std::clamp(distance - kClearanceSlack, config.stop_distance_m, config.safe_distance_m),
+                           config.obstacle_margin_m,
+                           std::max(0.0, std::min(config.static_clearance_m, checker.static_clearance(q) - 1e-3)));
+  checker.set_use_octree(config.use_octree && ahead == seen);
+  int target = -1;
+  for (int k = path.waypoint_count() - 1; k > next && k >= path.waypoint_count() - 3; --k) {
+    if (checker.is_motion_valid(q, path.waypoint(k))) {
+      target = k;
+      break;
+    }
+  }
+  d.times.replan_s += elapsed_since(t_rejoin);
+  if (target < 0) return;
+  std::vector<Eigen::VectorXd> waypoints = {q};
+  waypoints.insert(waypoints.end(), path.waypoints().begin() + target, path.waypoints().end());
+  issue(d, std::move(waypoints), Reason::kReplanned);
+  evasion_target.resize(0);
+}
+
+bool Controller::Impl::on_issued_path(const planning::JointPath& path) const {
+  if (path.waypoint_count() != static_cast<int>(issued.size()) || issued.size() < 2) return false;
+  for (int i = 1; i < path.waypoint_count(); ++i) {
+    if (path.waypoint(i) != issued[static_cast<std::size_t>(i)]) return false;
+  }
+  return true;
+}
+
+void Controller::Impl::issue(Decision& d, std::vector<Eigen::VectorXd> waypoints, Reason reason) {
+  issued = waypoints;
+  d.path.emplace(std::move(waypoints));
+  d.action = Action::kNewPath;
+  d.reason = reason;
+  d.speed_factor = 1.0;
 }
 
 // Stopping is safe only where no obstacle is coming. When the arm's own configuration is within the safe
@@ -208,7 +268,28 @@ Decision Controller::Impl::step(const ControllerInput& in) {
 // straight motion proven to keep the clearance the arm has now (less the slack) from the obstacles where they
 // are and the static clearance; then back to here and on along the path, re-checked every step.
 bool Controller::Impl::evade(const ControllerInput& in, double distance, Decision& d) {
-  if (!config.evade || !in.new_frame) return false;
+  if (!config.evade) return false;
+  const planning::JointPath& executed = *in.path;
+  // On the way to a step aside already: keep going while the motion there stays clear (re-deciding every frame
+  // would restart the arm from rest each time and get it nowhere).
+  if (evasion_target.size() == q.size() && executed.waypoint_count() >= 2 && executed.waypoint(1) == evasion_target &&
+      (std::isnan(in.path_s) || in.path_s < executed.arc_length_at_waypoint(1))) {
+    // The target must still be clear of where the obstacles may be, and the way there of where they are.
+    checker.set_requirements(0.0, config.obstacle_margin_m, 0.0);
+    bool clear = checker.dynamic_clearance(evasion_target) >= evasion_clearance - kEvasionGain;
+    checker.set_obstacles(seen);
+    checker.set_requirements(distance - kClearanceSlack, config.obstacle_margin_m, 0.0);
+    clear = clear && checker.is_motion_valid(q, evasion_target);
+    checker.set_obstacles(ahead);
+    if (clear) {
+      d.action = Action::kFollow;
+      d.reason = Reason::kEvading;
+      d.speed_factor = 1.0;
+      d.path.reset();
+      return true;
+    }
+  }
+  if (!in.new_frame) return false;
   const double threat = checker.dynamic_clearance(q);
   if (!(threat < config.safe_distance_m)) return false;
   const planning::JointPath& path = *in.path;
@@ -221,11 +302,11 @@ bool Controller::Impl::evade(const ControllerInput& in, double distance, Decisio
   const double t_evade = clock();
   const double s_here = path.arc_length(here);
   std::vector<Eigen::VectorXd> candidates;
-  for (double back : {0.15, 0.3, 0.5}) {
-    if (s_here - back > 0.0) candidates.push_back(path.at(s_here - back));
+  for (double ds : {-0.15, -0.3, -0.5, 0.15, 0.3, 0.5}) {
+    if (s_here + ds > 0.0 && s_here + ds < path.length()) candidates.push_back(path.at(s_here + ds));
   }
   for (int j = 0; j < q.size(); ++j) {
-    for (double delta : {0.25, -0.25, 0.5, -0.5}) {
+    for (double delta : {0.25, -0.25, 0.5, -0.5, 0.8, -0.8}) {
       Eigen::VectorXd c = q;
       c[j] += delta;
       if (robot.chain.within_limits(std::span<const double>(c.data(), static_cast<std::size_t>(c.size())))) {
@@ -236,21 +317,24 @@ bool Controller::Impl::evade(const ControllerInput& in, double distance, Decisio
   checker.set_requirements(0.0, config.obstacle_margin_m, 0.0);
   std::vector<std::pair<double, int>> ranked;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
+    // The safe distance if it can be had; otherwise as far as possible from where the obstacles may be.
     const double c = checker.dynamic_clearance(candidates[i]);
-    if (c >= config.safe_distance_m) ranked.emplace_back(-c, static_cast<int>(i));
+    if (c >= std::min(config.safe_distance_m, threat + kEvasionGain)) ranked.emplace_back(-c, static_cast<int>(i));
   }
   std::sort(ranked.begin(), ranked.end());
   // The motion itself is checked against the obstacles where they are now.
   const double static_here = checker.static_clearance(q);
   checker.set_obstacles(seen);
-  checker.set_requirements(std::max(0.0, distance - kClearanceSlack), config.obstacle_margin_m,
+  checker.set_requirements(distance - kClearanceSlack, config.obstacle_margin_m,
                            std::max(0.0, std::min(config.static_clearance_m, static_here - 1e-3)));
   checker.set_use_octree(config.use_octree);
   int chosen = -1;
+  double chosen_clearance = 0.0;
   for (const auto& [negative_clearance, i] : ranked) {
     if (checker.static_clearance(candidates[static_cast<std::size_t>(i)]) < 0.0) continue;
     if (checker.is_motion_valid(q, candidates[static_cast<std::size_t>(i)])) {
       chosen = i;
+      chosen_clearance = -negative_clearance;
       break;
     }
   }
@@ -260,10 +344,9 @@ bool Controller::Impl::evade(const ControllerInput& in, double distance, Decisio
   std::vector<Eigen::VectorXd> waypoints = {q, candidates[static_cast<std::size_t>(chosen)], q};
   const planning::JointPath rest = path.sub_path(here);
   waypoints.insert(waypoints.end(), rest.waypoints().begin() + 1, rest.waypoints().end());
-  d.path.emplace(std::move(waypoints));
-  d.action = Action::kNewPath;
-  d.reason = Reason::kEvading;
-  d.speed_factor = 1.0;
+  evasion_target = candidates[static_cast<std::size_t>(chosen)];
+  evasion_clearance = std::min(config.safe_distance_m, chosen_clearance);
+  issue(d, std::move(waypoints), Reason::kEvading);
   return true;
 }
 
@@ -279,7 +362,8 @@ void Controller::Impl::check_and_avoid(const ControllerInput& in, double distanc
   // Stage 2: the rest of the path, at the safe distance, or at what the arm has now when it is closer.
   const double required = std::clamp(distance - kClearanceSlack, config.stop_distance_m, config.safe_distance_m);
   collision::PathCheckOptions options;
-  options.required_clearance_m = required + config.obstacle_margin_m;
+  options.required_clearance_m =
+      std::max(config.stop_distance_m, required - kCheckHysteresis) + config.obstacle_margin_m;
   options.use_octree = config.use_octree && ahead == seen && !seen->voxels.empty();
   options.max_checks = config.max_path_checks;
   options.record_profile = false;
@@ -375,7 +459,7 @@ void Controller::Impl::replan(const ControllerInput& in, const collision::PathCh
       const planning::JointPath rest = path.sub_path(goal.position);
       waypoints.insert(waypoints.end(), rest.waypoints().begin() + 1, rest.waypoints().end());
       waypoints.front() = q;  // exactly the arm's configuration
-      d.path.emplace(std::move(waypoints));
+      issue(d, std::move(waypoints), Reason::kReplanned);
       spliced = true;
     } catch (const InputError&) {
       spliced = false;
@@ -389,9 +473,6 @@ void Controller::Impl::replan(const ControllerInput& in, const collision::PathCh
     return;
   }
   plan_failed = false;
-  d.action = Action::kNewPath;
-  d.reason = Reason::kReplanned;
-  d.speed_factor = 1.0;
 }
 
 Controller::Controller(robot::RobotModel robot, std::span<const geometry::PlacedShape> static_scene,

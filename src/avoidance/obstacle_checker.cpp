@@ -40,8 +40,8 @@ void ObstacleChecker::set_obstacles(const perception::ObstacleSet* obstacles) {
 
 void ObstacleChecker::set_requirements(double dynamic_clearance_m, double obstacle_margin_m,
                                        double static_clearance_m) {
-  dynamic_clearance_m_ = std::max(0.0, dynamic_clearance_m);
   obstacle_margin_m_ = std::max(0.0, obstacle_margin_m);
+  dynamic_clearance_m_ = std::max(-obstacle_margin_m_, dynamic_clearance_m);
   static_clearance_m_ = std::max(0.0, static_clearance_m);
 }
 

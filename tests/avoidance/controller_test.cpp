@@ -242,7 +242,9 @@ TEST(Controller, StaleDataStops) {
 
 TEST(Controller, TooCloseStopsAndResumesOnlyBeyondTheResumeDistance) {
   Fixture f;
-  Controller c(f.robot, {}, test_config());
+  ControllerConfig config = test_config();
+  config.evade = false;  // the protective stop alone (the method as published)
+  Controller c(f.robot, {}, config);
   const ControllerConfig& cfg = c.config();
   const Vector3d hand = f.hand_at(f.path.at(0.0));
   const double hand_radius = 0.1;  // beyond the hand shape's extent in -z

@@ -54,10 +54,9 @@ struct ControllerConfig {
   int shortcut_attempts{48};
   /// Seed of the re-planner (`seed`): same inputs and seed, same decisions.
   std::uint32_t seed{1};
-  /// Step aside instead of holding a protective stop while too close (`evade`; see Reason::kEvading), tried once
-  /// per new frame. Off by default: on the scenario suite it frees arms stopped next to a still obstacle but
-  /// makes others oscillate between stepping aside and stopping (docs/avoidance.md).
-  bool evade{false};
+  /// Step aside instead of holding a protective stop where an obstacle is coming or is already too close
+  /// (`evade`; see Reason::kEvading). Off: the arm only stops there (the method as published).
+  bool evade{true};
   /// Confirm hull contacts against the octree's voxels with FCL (`use_octree`).
   bool use_octree{true};
   /// No usable frame for longer than this (`stale_timeout`, s, > 0): the data is stale and the arm stops.

@@ -28,8 +28,9 @@ class ObstacleChecker final : public planning::StateChecker, public planning::Mo
 
   /// Perceived obstacles for the following queries (nullptr: none known; queries then fail safe).
   void set_obstacles(const perception::ObstacleSet* obstacles);
-  /// Clearances (m, >= 0) valid states and motions keep from the perceived obstacles, each grown by
-  /// `obstacle_margin_m` (>= 0), and from the static scene.
+  /// Clearances (m) valid states and motions keep from the perceived obstacles, each grown by
+  /// `obstacle_margin_m` (>= 0; the clearance may be negative down to minus the margin: a way out of an overlap
+  /// with the grown hull that keeps off the hull itself), and from the static scene (>= 0).
   void set_requirements(double dynamic_clearance_m, double obstacle_margin_m, double static_clearance_m);
   /// Confirm hull contacts against the perceived obstacles' voxels (FCL octree).
   void set_use_octree(bool use_octree) { use_octree_ = use_octree; }
