@@ -317,8 +317,10 @@ bool Controller::Impl::evade(const ControllerInput& in, double distance, Decisio
   checker.set_requirements(0.0, config.obstacle_margin_m, 0.0);
   std::vector<std::pair<double, int>> ranked;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
-    // The safe distance if it can be had; otherwise as far as possible from where the obstacles may be.
-    const double c = checker.dynamic_clearance(candidates[i]);
+    // The safe distance if it can be had; otherwise as far as possible from where the obstacles may be, on the
+    // way there as well as at the end (a target beyond the obstacle's path is no way out).
+    double c = checker.dynamic_clearance(candidates[i]);
+    for (double f : {1.0 / 3.0, 2.0 / 3.0}) c = std::min(c, checker.dynamic_clearance(q + f * (candidates[i] - q)));
     if (c >= std::min(config.safe_distance_m, threat + kEvasionGain)) ranked.emplace_back(-c, static_cast<int>(i));
   }
   std::sort(ranked.begin(), ranked.end());
