@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "qhull_hull.hpp"
 #include "veer/error.hpp"
 
 extern "C" {
@@ -125,7 +126,9 @@ class QhullRun {
   std::size_t err_size_{0};
 };
 
-ConvexPolytope solid_hull(std::span<const Eigen::Vector3d> points) {
+}  // namespace
+
+ConvexPolytope detail::solid_hull(std::span<const Eigen::Vector3d> points, double scale) {
   std::vector<coordT> coords;
   coords.reserve(3 * points.size());
   for (const auto& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
@@ -150,7 +153,7 @@ ConvexPolytope solid_hull(std::span<const Eigen::Vector3d> points) {
       const int id = qh_pointid(qh, vertex->point);
       if (compact[id] < 0) {
         compact[id] = static_cast<int>(vertices.size());
-        vertices.push_back(points[id]);
+        vertices.push_back(scale * points[id]);
       }
       t[k++] = compact[id];
     }
@@ -164,8 +167,6 @@ ConvexPolytope solid_hull(std::span<const Eigen::Vector3d> points) {
   return ConvexPolytope(std::move(vertices), std::move(triangles));
 }
 
-}  // namespace
-
 geometry::ConvexPolytope convex_hull(std::span<const Eigen::Vector3d> points) {
   if (points.empty()) throw InputError("convex hull: no points");
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -178,7 +179,7 @@ geometry::ConvexPolytope convex_hull(std::span<const Eigen::Vector3d> points) {
   if (s.extents(0) <= 1e-12 * std::max(1.0, s.centre.cwiseAbs().maxCoeff())) return single_point(points[0]);
   if (s.extents(1) <= flat) return segment_hull(points, s);
   if (s.extents(2) <= flat) return planar_hull(points, s);
-  return solid_hull(points);
+  return detail::solid_hull(points, 1.0);
 }
 
 }  // namespace veer::perception

@@ -89,13 +89,118 @@ void ObstaclePipeline::learn_static(const DepthImage& image, const CameraModel& 
   }
   if (!(image.metres_per_unit > 0.0)) throw InputError("learn_static: depth scale must be positive");
   FrameCounts counts;
-  for_each_depth_point(image, camera, X_WC, counts, [&](const Eigen::Vector3f& p_W) {
+  for_each_depth_point(image, camera, X_WC, false, counts, [&](const Eigen::Vector3f& p_W) {
     VoxelKey k;
     if (params_.crop_W.contains(p_W.cast<double>()) && voxel_key(p_W, inverse_resolution_, k)) {
       learned_static_.push_back(k.packed());
     }
   });
   rebuild_static_map();
+  build_known_pixels(image, camera, X_WC);
+}
+
+bool ObstaclePipeline::KnownPixels::matches(const DepthImage& image, const CameraModel& c,
+                                            const Eigen::Isometry3d& X_WC_now) const {
+  return !pixels.empty() && image.metres_per_unit == metres_per_unit && c.width == camera.width &&
+         c.height == camera.height && c.fx == camera.fx && c.fy == camera.fy && c.cx == camera.cx &&
+         c.cy == camera.cy && c.min_depth == camera.min_depth && c.max_depth == camera.max_depth &&
+         X_WC_now.matrix() == X_WC;
+}
+
+void ObstaclePipeline::build_known_pixels(const DepthImage& image, const CameraModel& camera,
+                                          const Eigen::Isometry3d& X_WC) {
+  const double scale = image.metres_per_unit;
+  known_.camera = camera;
+  known_.X_WC = X_WC.matrix();
+  known_.metres_per_unit = scale;
+  known_.pixels.assign(image.pixels.size(), KnownPixel{1, 0, 0, 0});
+  // Depth values in range, with the frames' own test.
+  int& dmin = known_.min_depth_units;
+  int& dmax = known_.max_depth_units;
+  dmin = 1;
+  dmax = 0;
+  for (int d = 1; d <= 0xffff; ++d) {
+    const double z = d * scale;
+    if (z < camera.min_depth || z > camera.max_depth) continue;
+    if (dmax < dmin) dmin = d;
+    dmax = d;
+  }
+  if (dmax < dmin) return;
+  const Eigen::Matrix3d R = X_WC.linear();
+  const Eigen::Vector3d t = X_WC.translation();
+  const Eigen::Vector3d lo = params_.crop_W.min();
+  const Eigen::Vector3d hi = params_.crop_W.max();
+  // First depth in [first, last] where the monotone test `pred` (false, then true) holds; last + 1
+  // if none.
+  auto first_true = [](int first, int last, auto&& pred) {
+    int n = last - first + 1;
+    while (n > 0) {
+      const int half = n / 2;
+      if (!pred(first + half)) {
+        first += half + 1;
+        n -= half + 1;
+      } else {
+        n = half;
+      }
+    }
+    return first;
+  };
+  constexpr int kMaxRun = 2048;
+  std::size_t i = 0;
+  for (int v = 0; v < image.height; ++v) {
+    const Eigen::Vector3d row = R.col(1) * ((v - camera.cy) / camera.fy) + R.col(2);
+    for (int u = 0; u < image.width; ++u, ++i) {
+      const double a_u = (u - camera.cx) / camera.fx;
+      auto point = [&](int d) { return depth_point(row, R.col(0), t, a_u, d * scale).cast<double>().eval(); };
+      auto inside = [&](int d) { return params_.crop_W.contains(point(d)); };
+      // Inside the crop box: each coordinate of the point is a monotone function of the depth
+      // value (products and sums of a fixed ray with a growing depth, each rounded, are monotone),
+      // so the depths inside form one interval, found by bisection per coordinate and checked at
+      // its ends.
+      int first = dmin;
+      int last = dmax;
+      for (int k = 0; k < 3 && first <= last; ++k) {
+        const bool rising = point(dmax)[k] >= point(dmin)[k];
+        auto above_lo = [&](int d) { return point(d)[k] >= lo[k]; };
+        auto below_hi = [&](int d) { return point(d)[k] <= hi[k]; };
+        if (rising) {
+          first = std::max(first, first_true(dmin, dmax, above_lo));
+          last = std::min(last, first_true(dmin, dmax, [&](int d) { return !below_hi(d); }) - 1);
+        } else {
+          first = std::max(first, first_true(dmin, dmax, below_hi));
+          last = std::min(last, first_true(dmin, dmax, [&](int d) { return !above_lo(d); }) - 1);
+        }
+      }
+      KnownPixel& known = known_.pixels[i];
+      const bool checked = first > last || (inside(first) && inside(last) && (first == dmin || !inside(first - 1)) &&
+                                            (last == dmax || !inside(last + 1)));
+      if (!checked) {
+        known.inside_first = static_cast<std::uint16_t>(dmin);  // unknown: every depth takes the full path
+        known.inside_last = static_cast<std::uint16_t>(dmax);
+        continue;
+      }
+      if (first > last) continue;  // the ray misses the crop box: {1, 0}, every depth is cropped
+      known.inside_first = static_cast<std::uint16_t>(first);
+      known.inside_last = static_cast<std::uint16_t>(last);
+      // Static: the run of depth values around the empty cell's depth that all land in a static
+      // voxel, each value checked with the frames' arithmetic. The map only grows afterwards
+      // (more learned frames), so a run stays valid.
+      auto is_static = [&](int d) {
+        if (d < first || d > last) return false;
+        const Eigen::Vector3f p_W = depth_point(row, R.col(0), t, a_u, d * scale);
+        VoxelKey key;
+        return voxel_key(p_W, inverse_resolution_, key) && static_bit(key);
+      };
+      const int d0 = image.pixels[i];
+      if (!is_static(d0)) continue;
+      int s_lo = d0;
+      int s_hi = d0;
+      while (s_hi - s_lo < kMaxRun && is_static(s_lo - 1)) --s_lo;
+      while (s_hi - s_lo < kMaxRun && is_static(s_hi + 1)) ++s_hi;
+      known.static_first = static_cast<std::uint16_t>(s_lo);
+      known.static_length = static_cast<std::uint16_t>(s_hi - s_lo);
+    }
+  }
 }
 
 void ObstaclePipeline::learn_static(const PointCloud& cloud, const Eigen::Isometry3d& X_WS) {
@@ -160,28 +265,55 @@ long ObstaclePipeline::static_voxel_count() const { return static_voxels_; }
 
 template <typename Visit>
 void ObstaclePipeline::for_each_depth_point(const DepthImage& image, const CameraModel& camera,
-                                            const Eigen::Isometry3d& X_WC, FrameCounts& counts, Visit&& visit) const {
-  // p_W = R (z a_u, z b_v, z) + t = z (R.col(0) a_u + R.col(1) b_v + R.col(2)) + t: per row the last
-  // two terms are constant, per pixel one multiply-add gives the world ray.
+                                            const Eigen::Isometry3d& X_WC, bool use_known_pixels, FrameCounts& counts,
+                                            Visit&& visit) {
+  // p_W = R (z a_u, z b_v, z) + t = z (R.col(1) b_v + R.col(2) + R.col(0) a_u) + t: per row the
+  // first two terms are constant, per pixel one multiply-add gives the world ray. a_u comes from a
+  // per-column table (the same values as dividing per pixel, without the division).
   const Eigen::Matrix3d R = X_WC.linear();
   const Eigen::Vector3d t = X_WC.translation();
   const double scale = image.metres_per_unit;
+  column_rays_.resize(static_cast<std::size_t>(image.width));
+  for (int u = 0; u < image.width; ++u) column_rays_[u] = (u - camera.cx) / camera.fx;
+  // At the pose the static scene was learned at, most pixels are settled by their depth value
+  // alone, without any arithmetic: out of range, cropped, or known background (see
+  // build_known_pixels; same verdicts as the full path, tested).
+  use_known_pixels = use_known_pixels && known_.matches(image, camera, X_WC);
   const std::uint16_t* pixel = image.pixels.data();
+  const KnownPixel* known = known_.pixels.data();
+  const int dmin = known_.min_depth_units;
+  const int dmax = known_.max_depth_units;
+  std::size_t i = 0;
   counts.points_in += static_cast<long>(image.width) * image.height;
   for (int v = 0; v < image.height; ++v) {
     const Eigen::Vector3d row = R.col(1) * ((v - camera.cy) / camera.fy) + R.col(2);
-    for (int u = 0; u < image.width; ++u, ++pixel) {
-      if (*pixel == 0) {
+    for (int u = 0; u < image.width; ++u, ++pixel, ++i) {
+      const int d = *pixel;
+      if (d == 0) {
         ++counts.invalid;
         continue;
       }
-      const double z = *pixel * scale;
+      if (use_known_pixels) {
+        const KnownPixel& k = known[i];
+        if (d < dmin || d > dmax) {
+          ++counts.out_of_range;
+          continue;
+        }
+        if (d < k.inside_first || d > k.inside_last) {
+          ++counts.cropped;
+          continue;
+        }
+        if (static_cast<unsigned>(d - k.static_first) <= k.static_length) {
+          ++counts.static_removed;
+          continue;
+        }
+      }
+      const double z = d * scale;
       if (z < camera.min_depth || z > camera.max_depth) {
         ++counts.out_of_range;
         continue;
       }
-      const Eigen::Vector3d p_W = z * (row + R.col(0) * ((u - camera.cx) / camera.fx)) + t;
-      visit(p_W.cast<float>().eval());
+      visit(depth_point(row, R.col(0), t, column_rays_[u], z));
     }
   }
   counts.valid = counts.points_in - counts.invalid - counts.out_of_range;
@@ -218,19 +350,21 @@ void ObstaclePipeline::prepare_robot(std::span<const geometry::PlacedShape> robo
   }
 }
 
+bool ObstaclePipeline::static_bit(const VoxelKey& key) const {
+  if (static_bits_.empty()) return false;
+  const int x = key.x - static_min_.x;
+  const int y = key.y - static_min_.y;
+  const int z = key.z - static_min_.z;
+  if (x < 0 || y < 0 || z < 0 || x >= static_dims_[0] || y >= static_dims_[1] || z >= static_dims_[2]) return false;
+  const std::size_t i = (static_cast<std::size_t>(x) * static_dims_[1] + y) * static_dims_[2] + z;
+  return (static_bits_[i >> 6] >> (i & 63)) & 1u;
+}
+
 ObstaclePipeline::PointFate ObstaclePipeline::classify(const Eigen::Vector3f& p_W) {
   const Eigen::Vector3d p = p_W.cast<double>();
   VoxelKey key;
   if (!params_.crop_W.contains(p) || !voxel_key(p_W, inverse_resolution_, key)) return PointFate::kCropped;
-  if (!static_bits_.empty()) {
-    const int x = key.x - static_min_.x;
-    const int y = key.y - static_min_.y;
-    const int z = key.z - static_min_.z;
-    if (x >= 0 && y >= 0 && z >= 0 && x < static_dims_[0] && y < static_dims_[1] && z < static_dims_[2]) {
-      const std::size_t i = (static_cast<std::size_t>(x) * static_dims_[1] + y) * static_dims_[2] + z;
-      if ((static_bits_[i >> 6] >> (i & 63)) & 1u) return PointFate::kStatic;
-    }
-  }
+  if (static_bit(key)) return PointFate::kStatic;
   auto inside = [&p](const PreparedShape& s) {
     return (p - s.centre_W).squaredNorm() <= s.reject_radius_sq &&
            geometry::distance_to_shape(*s.shape, s.X_SW * p) <= s.padding;
@@ -272,7 +406,7 @@ FrameStatus ObstaclePipeline::prepare(const DepthImage& image, const CameraModel
   if (!usable) return out.status = FrameStatus::kBadInput;
   prepare_robot(robot_W);
   FrameCounts& c = out.counts;
-  for_each_depth_point(image, camera, X_WC, c, [&](const Eigen::Vector3f& p_W) {
+  for_each_depth_point(image, camera, X_WC, true, c, [&](const Eigen::Vector3f& p_W) {
     switch (classify(p_W)) {
       case PointFate::kCropped:
         ++c.cropped;

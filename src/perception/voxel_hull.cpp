@@ -1,43 +1,159 @@
 #include "veer/perception/voxel_hull.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <utility>
 #include <vector>
 
+#include "qhull_hull.hpp"
 #include "veer/error.hpp"
-#include "veer/perception/convex_hull.hpp"
 
 namespace veer::perception {
+namespace {
 
-geometry::ConvexPolytope voxel_hull(std::span<const VoxelKey> voxels, double resolution, int* centre_points) {
-  if (voxels.empty()) throw InputError("voxel hull: no voxels");
-  // Voxel units: the centre of key k is k - offset + 0.5, its corners k - offset and k - offset + 1,
-  // all exact in double.
-  std::vector<Eigen::Vector3d> centres;
-  centres.reserve(voxels.size());
-  for (const VoxelKey& k : voxels) {
-    centres.emplace_back(k.x - kVoxelKeyOffset + 0.5, k.y - kVoxelKeyOffset + 0.5, k.z - kVoxelKeyOffset + 0.5);
+using Corner = std::array<int, 3>;  // voxel units: the cube of key k spans [k - offset, k - offset + 1]
+
+int component(const VoxelKey& k, int axis) { return axis == 0 ? k.x : (axis == 1 ? k.y : k.z); }
+
+// Per voxel, along axis a, bit 2a set when the voxel is the lowest of its line (the voxels that
+// share its other two components) and bit 2a + 1 when it is the highest. Sorting (line, a) pairs
+// finds both in O(n log n) for any voxel set, however sparse.
+void mark_line_extremes(std::span<const VoxelKey> voxels, int a, std::vector<std::pair<std::uint64_t, int>>& order,
+                        std::vector<std::uint8_t>& marks) {
+  const int b = (a + 1) % 3;
+  const int c = (a + 2) % 3;
+  order.clear();
+  for (int i = 0; i < static_cast<int>(voxels.size()); ++i) {
+    const VoxelKey& k = voxels[i];
+    order.emplace_back((static_cast<std::uint64_t>(component(k, b)) << 32) |
+                           (static_cast<std::uint64_t>(component(k, c)) << 16) |
+                           static_cast<std::uint64_t>(component(k, a)),
+                       i);
   }
-  if (centre_points != nullptr) *centre_points = static_cast<int>(centres.size());
-  const geometry::ConvexPolytope centre_hull = convex_hull(centres);
-  // Sorted, so that the second QuickHull sees the same input for the same hull, whatever voxels
-  // (or their order) produced it.
-  std::vector<Eigen::Vector3d> extreme(centre_hull.vertices().begin(), centre_hull.vertices().end());
-  std::sort(extreme.begin(), extreme.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
-  });
-  std::vector<Eigen::Vector3d> corners;
-  corners.reserve(8 * extreme.size());
-  for (const auto& c : extreme) {
-    for (int k = 0; k < 8; ++k) {
-      corners.emplace_back(c.x() + ((k & 1) ? 0.5 : -0.5), c.y() + ((k & 2) ? 0.5 : -0.5),
-                           c.z() + ((k & 4) ? 0.5 : -0.5));
+  std::sort(order.begin(), order.end());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const std::uint64_t line = order[i].first >> 16;
+    if (i == 0 || (order[i - 1].first >> 16) != line) marks[order[i].second] |= std::uint8_t(1u << (2 * a));
+    if (i + 1 == order.size() || (order[i + 1].first >> 16) != line) {
+      marks[order[i].second] |= std::uint8_t(2u << (2 * a));
     }
   }
-  const geometry::ConvexPolytope cube_hull = convex_hull(corners);
-  std::vector<Eigen::Vector3d> vertices_W;
-  vertices_W.reserve(cube_hull.vertices().size());
-  for (const auto& v : cube_hull.vertices()) vertices_W.push_back(resolution * v);
-  return geometry::ConvexPolytope(std::move(vertices_W), {cube_hull.triangles().begin(), cube_hull.triangles().end()});
+}
+
+// A corner packed for sorting: its components in the order (a, b, c), each offset to 17 bits,
+// above 3 mark bits; sorting packed corners orders them by (a, b, c).
+constexpr int kBits = 17;
+constexpr std::uint64_t kMask = (std::uint64_t{1} << kBits) - 1;
+
+std::uint64_t pack(const Corner& p, int a, std::uint8_t marks) {
+  const int b = (a + 1) % 3;
+  const int c = (a + 2) % 3;
+  auto field = [](int v) { return static_cast<std::uint64_t>(v + kVoxelKeyOffset) & kMask; };
+  return (field(p[a]) << (2 * kBits + 3)) | (field(p[b]) << (kBits + 3)) | (field(p[c]) << 3) | marks;
+}
+
+Corner unpack(std::uint64_t key, int a) {
+  const int b = (a + 1) % 3;
+  const int c = (a + 2) % 3;
+  Corner p{};
+  p[a] = static_cast<int>((key >> (2 * kBits + 3)) & kMask) - kVoxelKeyOffset;
+  p[b] = static_cast<int>((key >> (kBits + 3)) & kMask) - kVoxelKeyOffset;
+  p[c] = static_cast<int>((key >> 3) & kMask) - kVoxelKeyOffset;
+  return p;
+}
+
+// z of the 2-D cross product (p - o) x (q - o) of points (b, c); exact in 64 bits.
+std::int64_t cross(std::int64_t ob, std::int64_t oc, std::int64_t pb, std::int64_t pc, std::int64_t qb,
+                   std::int64_t qc) {
+  return (pb - ob) * (qc - oc) - (pc - oc) * (qb - ob);
+}
+
+// `keys` are corners packed for axis a, unique. Sorts them and sets mark bit `bit` on those that
+// are vertices of the 2-D hull of the corners in their plane normal to axis a: Andrew's monotone
+// chain per plane, collinear points dropped, exact on integers.
+void mark_plane_vertices(std::vector<std::uint64_t>& keys, std::uint64_t bit, std::vector<int>& chain) {
+  std::sort(keys.begin(), keys.end());
+  auto plane = [](std::uint64_t k) { return k >> (2 * kBits + 3); };
+  auto b_of = [](std::uint64_t k) { return static_cast<std::int64_t>((k >> (kBits + 3)) & kMask); };
+  auto c_of = [](std::uint64_t k) { return static_cast<std::int64_t>((k >> 3) & kMask); };
+  for (std::size_t first = 0; first < keys.size();) {
+    std::size_t last = first + 1;
+    while (last < keys.size() && plane(keys[last]) == plane(keys[first])) ++last;
+    if (last - first <= 2) {
+      for (std::size_t i = first; i < last; ++i) keys[i] |= bit;
+    } else {
+      chain.clear();
+      auto push = [&](std::size_t i, std::size_t floor) {
+        while (chain.size() >= floor + 2) {
+          const std::uint64_t o = keys[chain[chain.size() - 2]];
+          const std::uint64_t p = keys[chain.back()];
+          if (cross(b_of(o), c_of(o), b_of(p), c_of(p), b_of(keys[i]), c_of(keys[i])) > 0) break;
+          chain.pop_back();
+        }
+        chain.push_back(static_cast<int>(i));
+      };
+      for (std::size_t i = first; i < last; ++i) push(i, 0);
+      const std::size_t lower = chain.size() - 1;
+      for (std::size_t i = last - 1; i-- > first;) push(i, lower);
+      for (int i : chain) keys[i] |= bit;
+    }
+    first = last;
+  }
+}
+
+}  // namespace
+
+int voxel_hull_candidates(std::span<const VoxelKey> voxels, std::vector<Eigen::Vector3d>& corners) {
+  corners.clear();
+  std::vector<std::pair<std::uint64_t, int>> order;
+  order.reserve(voxels.size());
+  std::vector<std::uint8_t> marks(voxels.size(), 0);
+  for (int a = 0; a < 3; ++a) mark_line_extremes(voxels, a, order, marks);
+  // A corner can be a hull vertex only if its voxel is the extreme of its line on the corner's
+  // side along every axis: otherwise the same corner of the next voxel of that line, or the
+  // opposite corner of the same voxel, lies farther out in every direction that selects it.
+  std::vector<std::uint64_t> keys;  // corners packed for axis 2
+  int kept = 0;
+  for (std::size_t i = 0; i < voxels.size(); ++i) {
+    const std::uint8_t m = marks[i];
+    if ((m & 0x03) == 0 || (m & 0x0c) == 0 || (m & 0x30) == 0) continue;
+    ++kept;
+    const VoxelKey& k = voxels[i];
+    const Corner lo{k.x - kVoxelKeyOffset, k.y - kVoxelKeyOffset, k.z - kVoxelKeyOffset};
+    for (int s = 0; s < 8; ++s) {
+      bool allowed = true;
+      for (int a = 0; a < 3 && allowed; ++a) allowed = ((m >> (2 * a)) & (((s >> a) & 1) != 0 ? 2 : 1)) != 0;
+      if (allowed) keys.push_back(pack({lo[0] + (s & 1), lo[1] + ((s >> 1) & 1), lo[2] + ((s >> 2) & 1)}, 2, 0));
+    }
+  }
+  // Neighbouring voxels share corners.
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  // A hull vertex is an extreme point of every subset that holds it, so in particular a vertex of
+  // the 2-D hull of the candidates in each of its three axis planes. The last pass (axis 0) leaves
+  // the corners sorted by (x, y, z).
+  std::vector<int> chain;
+  for (int a = 2; a >= 0; --a) {
+    mark_plane_vertices(keys, std::uint64_t{1} << a, chain);
+    if (a == 0) break;
+    for (std::uint64_t& k : keys) k = pack(unpack(k, a), a - 1, static_cast<std::uint8_t>(k & 7));
+  }
+  for (std::uint64_t k : keys) {
+    if ((k & 7) != 7) continue;
+    const Corner p = unpack(k, 0);
+    corners.emplace_back(p[0], p[1], p[2]);
+  }
+  return kept;
+}
+
+geometry::ConvexPolytope voxel_hull(std::span<const VoxelKey> voxels, double resolution, int* hull_points) {
+  if (voxels.empty()) throw InputError("voxel hull: no voxels");
+  std::vector<Eigen::Vector3d> corners;
+  voxel_hull_candidates(voxels, corners);
+  if (hull_points != nullptr) *hull_points = static_cast<int>(corners.size());
+  // The candidates hold every vertex of a solid (at least one whole cube), so they span 3-D.
+  return detail::solid_hull(corners, resolution);
 }
 
 }  // namespace veer::perception

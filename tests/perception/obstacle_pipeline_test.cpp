@@ -133,8 +133,55 @@ TEST(ObstaclePipeline, TwoArmsStayTwoObstaclesAndMethodsAgree) {
     EXPECT_EQ(paper.voxels_after_deletion, fast.voxels_after_deletion);
     EXPECT_LT(fast.voxels_after_deletion, none.voxels_after_deletion);
     EXPECT_EQ(fast.hull_W.vertex_count(), none.hull_W.vertex_count());
-    EXPECT_DOUBLE_EQ(fast.hull_W.volume(), none.hull_W.volume());
-    EXPECT_DOUBLE_EQ(paper.hull_W.volume(), none.hull_W.volume());
+    // Equal up to the summation order over QuickHull's triangulation of coplanar faces.
+    EXPECT_NEAR(fast.hull_W.volume(), none.hull_W.volume(), 1e-12 * none.hull_W.volume());
+    EXPECT_NEAR(paper.hull_W.volume(), none.hull_W.volume(), 1e-12 * none.hull_W.volume());
+  }
+}
+
+// Frames from the pose the static scene was learned at settle most pixels by their depth value
+// alone (out of range, cropped, known background). A second pipeline whose known-background pixels belong to another
+// pose (learned from an image without a single valid pixel, so its static map is the same) takes the full path for
+// every pixel: both must give exactly the same result.
+TEST(ObstaclePipeline, KnownBackgroundPixelsChangeNothing) {
+  const std::pair<test::Body, double> cases[] = {{test::Body::kOneArm, 0.01}, {test::Body::kUpperBody, 0.02}};
+  for (const auto& [body, res] : cases) {
+    {
+      const Frame f = make_frame(body);
+      ObstaclePipeline fast(cell_params(res));
+      ObstaclePipeline full(cell_params(res));
+      fast.learn_static(f.empty, f.camera, f.scene.X_WC);
+      full.learn_static(f.empty, f.camera, f.scene.X_WC);
+      DepthImage blind = f.empty;
+      std::fill(blind.pixels.begin(), blind.pixels.end(), 0);
+      Eigen::Isometry3d elsewhere = f.scene.X_WC;
+      elsewhere.translation().x() += 1.0;
+      full.learn_static(blind, f.camera, elsewhere);
+      ASSERT_EQ(fast.static_voxel_count(), full.static_voxel_count());
+      for (const unsigned seed : {kSeed, kSeed + 20, kSeed + 21}) {
+        const DepthImage image = test::render_depth(f.camera, f.scene.X_WC, test::all_shapes(f.scene), seed);
+        ObstacleSet a;
+        ObstacleSet b;
+        ASSERT_EQ(fast.process(image, f.camera, f.scene.X_WC, f.scene.robot, 0.0, a), FrameStatus::kOk);
+        ASSERT_EQ(full.process(image, f.camera, f.scene.X_WC, f.scene.robot, 0.0, b), FrameStatus::kOk);
+        EXPECT_EQ(a.counts.invalid, b.counts.invalid) << "seed " << seed;
+        EXPECT_EQ(a.counts.out_of_range, b.counts.out_of_range) << "seed " << seed;
+        EXPECT_EQ(a.counts.cropped, b.counts.cropped) << "seed " << seed;
+        EXPECT_EQ(a.counts.static_removed, b.counts.static_removed) << "seed " << seed;
+        EXPECT_EQ(a.counts.self_removed, b.counts.self_removed) << "seed " << seed;
+        EXPECT_GT(a.counts.static_removed, 10000) << "seed " << seed;
+        ASSERT_TRUE(std::equal(fast.obstacle_points().begin(), fast.obstacle_points().end(),
+                               full.obstacle_points().begin(), full.obstacle_points().end()))
+            << "seed " << seed;
+        EXPECT_EQ(a.voxels, b.voxels) << "seed " << seed;
+        ASSERT_EQ(a.obstacles.size(), b.obstacles.size()) << "seed " << seed;
+        for (std::size_t k = 0; k < a.obstacles.size(); ++k) {
+          const auto va = a.obstacles[k].hull_W.vertices();
+          const auto vb = b.obstacles[k].hull_W.vertices();
+          EXPECT_TRUE(std::equal(va.begin(), va.end(), vb.begin(), vb.end())) << "seed " << seed;
+        }
+      }
+    }
   }
 }
 

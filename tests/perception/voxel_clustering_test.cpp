@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numeric>
+#include <random>
 
 #include "voxel_test_support.hpp"
 
@@ -57,6 +59,43 @@ TEST(VoxelClustering, MatchesBruteForceComponents) {
     if (clustering.cluster_count() > 3) ++multi;
   }
   EXPECT_GE(multi, 4);  // the random sets are representative: many have several components
+}
+
+// A far-away voxel makes the bounding box too large for the dense grid, so the same voxels go
+// through the hashed search: both searches give the same components in the same order.
+TEST(VoxelClustering, DenseAndHashedSearchesAgree) {
+  VoxelClustering dense;
+  VoxelClustering hashed;
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    std::vector<VoxelKey> voxels = test::random_blob(seed, 4);
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> c(32740, 32800);
+    for (int i = 0; i < 200; ++i)
+      voxels.push_back({std::uint16_t(c(rng)), std::uint16_t(c(rng)), std::uint16_t(c(rng))});
+    std::sort(voxels.begin(), voxels.end());
+    voxels.erase(std::unique(voxels.begin(), voxels.end()), voxels.end());
+    std::shuffle(voxels.begin(), voxels.end(), rng);
+    dense.run(voxels);
+    voxels.push_back({65000, 65000, 65000});
+    hashed.run(voxels);
+    ASSERT_EQ(hashed.cluster_count(), dense.cluster_count() + 1) << "seed " << seed;
+    for (int k = 0; k < dense.cluster_count(); ++k) {
+      const auto a = dense.cluster(k);
+      const auto b = hashed.cluster(k);
+      ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << "seed " << seed << " cluster " << k;
+    }
+    // And the partition is the brute-force one.
+    voxels.pop_back();
+    const auto labels = brute_labels(voxels);
+    std::vector<int> ours(voxels.size(), -1);
+    for (int k = 0; k < dense.cluster_count(); ++k) {
+      for (int i : dense.cluster(k)) ours[i] = k;
+    }
+    for (std::size_t i = 0; i < voxels.size(); ++i)
+      for (std::size_t j = i + 1; j < voxels.size(); ++j) {
+        ASSERT_EQ(ours[i] == ours[j], labels[i] == labels[j]) << "seed " << seed;
+      }
+  }
 }
 
 TEST(VoxelClustering, CornerContactConnectsAndGapSeparates) {

@@ -5,10 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "veer/error.hpp"
 
+#include "veer/perception/convex_hull.hpp"
 #include "veer/perception/inner_voxel_deletion.hpp"
 #include "voxel_test_support.hpp"
 
@@ -52,18 +55,69 @@ TEST(VoxelHull, ContainsEveryVoxelCubeAndIsIdenticalWithInnerDeletion) {
     fast.run(voxels, reduced);
     int reduced_points = 0;
     const auto hull = voxel_hull(reduced, kRes, &reduced_points);
-    EXPECT_EQ(all_points, static_cast<int>(voxels.size()));
-    EXPECT_LT(reduced_points, all_points / 2) << "seed " << seed;
+    // Far fewer points than the 8 corners of every voxel reach QuickHull.
+    EXPECT_LT(all_points, static_cast<int>(voxels.size())) << "seed " << seed;
+    EXPECT_GE(reduced_points, 8) << "seed " << seed;
     expect_contains_every_cube(hull, voxels, seed);
     const auto a = sorted_vertices(full);
     const auto b = sorted_vertices(hull);
     ASSERT_EQ(a.size(), b.size()) << "seed " << seed;
     for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]) << "seed " << seed;
-    EXPECT_EQ(full.volume(), hull.volume()) << "seed " << seed;
+    // Same vertices, so the same solid; the volume is summed over QuickHull's triangulation of the
+    // (coplanar, lattice) faces, which may split a face differently for a different input.
+    EXPECT_NEAR(full.volume(), hull.volume(), 1e-12 * full.volume()) << "seed " << seed;
     // Tight: every vertex is a voxel corner (a multiple of the resolution).
     for (const auto& p : b) {
       for (int i = 0; i < 3; ++i) EXPECT_NEAR(p[i] / kRes, std::round(p[i] / kRes), 1e-9);
     }
+  }
+}
+
+// Reference: QuickHull of all 8 corners of every voxel, in voxel units.
+geometry::ConvexPolytope all_corner_hull(const std::vector<VoxelKey>& voxels) {
+  std::vector<Eigen::Vector3d> corners;
+  for (const VoxelKey& k : voxels) {
+    for (int s = 0; s < 8; ++s) {
+      corners.emplace_back(k.x - kVoxelKeyOffset + (s & 1), k.y - kVoxelKeyOffset + ((s >> 1) & 1),
+                           k.z - kVoxelKeyOffset + ((s >> 2) & 1));
+    }
+  }
+  return convex_hull(corners);
+}
+
+// Sparse random voxels (not one connected blob) and random blobs: the candidate corners contain
+// every vertex of the all-corner hull, and the voxel hull equals it (same vertices, same volume).
+TEST(VoxelHull, EqualsTheHullOfAllCubeCorners) {
+  for (unsigned seed = 11; seed <= 40; ++seed) {
+    std::mt19937 rng(seed);
+    std::vector<VoxelKey> voxels;
+    if (seed % 2 == 0) {
+      voxels = test::random_blob(seed, 1 + static_cast<int>(seed % 4));
+    } else {
+      const int spread = 1 + static_cast<int>(seed % 7);
+      std::uniform_int_distribution<int> d(-spread, spread);
+      const int n = 1 + static_cast<int>(rng() % 40);
+      for (int i = 0; i < n; ++i) {
+        voxels.push_back({static_cast<std::uint16_t>(32768 + d(rng)), static_cast<std::uint16_t>(32768 + d(rng)),
+                          static_cast<std::uint16_t>(32768 + d(rng))});
+      }
+      voxels = test::sorted(voxels);
+      voxels.erase(std::unique(voxels.begin(), voxels.end()), voxels.end());
+    }
+    const auto reference = all_corner_hull(voxels);
+    std::vector<Eigen::Vector3d> candidates;
+    voxel_hull_candidates(voxels, candidates);
+    for (const auto& v : reference.vertices()) {
+      EXPECT_NE(std::find(candidates.begin(), candidates.end(), v), candidates.end())
+          << "seed " << seed << ": hull vertex " << v.transpose() << " is not a candidate";
+    }
+    const auto hull = voxel_hull(voxels, kRes);
+    const auto a = sorted_vertices(reference);
+    const auto b = sorted_vertices(hull);
+    ASSERT_EQ(a.size(), b.size()) << "seed " << seed;
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(kRes * a[i], b[i]) << "seed " << seed;
+    EXPECT_NEAR(hull.volume(), kRes * kRes * kRes * reference.volume(), 1e-15) << "seed " << seed;
+    expect_contains_every_cube(hull, voxels, seed);
   }
 }
 

@@ -113,9 +113,36 @@ class ObstaclePipeline {
   void begin_frame(double timestamp_s, ObstacleSet& out);
   FrameStatus finish_prepare(ObstacleSet& out);
   void rebuild_static_map();
+  // What is known of the pixels of a camera at one pose, depth value by depth value (see
+  // build_known_pixels): per pixel, the depths inside the crop box and a run of depths known to be
+  // static background.
+  struct KnownPixel {
+    std::uint16_t inside_first;   // depths [inside_first, inside_last] are inside the crop box
+    std::uint16_t inside_last;    //   (and in range; others in range are cropped)
+    std::uint16_t static_first;   // depths [static_first, static_first + static_length] are
+    std::uint16_t static_length;  //   static ({0, 0}: none, depth 0 is invalid)
+  };
+  struct KnownPixels {
+    CameraModel camera;
+    Eigen::Matrix4d X_WC{Eigen::Matrix4d::Zero()};
+    double metres_per_unit{0.0};
+    int min_depth_units{1};  // depths in range are [min_depth_units, max_depth_units]
+    int max_depth_units{0};
+    std::vector<KnownPixel> pixels;
+    [[nodiscard]] bool matches(const DepthImage& image, const CameraModel& c, const Eigen::Isometry3d& X_WC) const;
+  };
+
+  // World point of depth z (m) on the pixel ray row + col0 a_u (see for_each_depth_point): one
+  // function, so that frames and the static pixel runs use bit-identical arithmetic.
+  static Eigen::Vector3f depth_point(const Eigen::Vector3d& row, const Eigen::Vector3d& col0, const Eigen::Vector3d& t,
+                                     double a_u, double z) {
+    return (z * (row + col0 * a_u) + t).cast<float>();
+  }
+  [[nodiscard]] bool static_bit(const VoxelKey& key) const;
+  void build_known_pixels(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC);
   template <typename Visit>
   void for_each_depth_point(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
-                            FrameCounts& counts, Visit&& visit) const;
+                            bool use_known_pixels, FrameCounts& counts, Visit&& visit);
   template <typename Visit>
   void for_each_cloud_point(const PointCloud& cloud, const Eigen::Isometry3d& X_WS, FrameCounts& counts,
                             Visit&& visit) const;
@@ -130,8 +157,10 @@ class ObstaclePipeline {
   int static_dims_[3]{0, 0, 0};
   std::vector<std::uint64_t> static_bits_;  // dense bitmap over [static_min_, + static_dims_)
   long static_voxels_{0};
+  KnownPixels known_;
   // Per-frame workspace.
   std::vector<PreparedShape> robot_prepared_;
+  std::vector<double> column_rays_;
   std::vector<Eigen::Vector3f> points_W_;
   std::vector<VoxelKey> point_keys_;
   std::unique_ptr<detail::VoxelHashSet> voxel_index_;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <span>
 #include <vector>
@@ -34,7 +35,14 @@ class VoxelClustering {
   }
 
  private:
+  void run_columns(std::span<const VoxelKey> voxels, int x0, int y0, std::size_t cells, std::size_t ny);
+  void run_hashed(std::span<const VoxelKey> voxels);
+
   std::unique_ptr<detail::VoxelHashSet> index_;
+  std::vector<int> column_start_;   // column search: per (x, y) cell, start of its voxels (see run_columns)
+  std::vector<int> z_start_;        // column search: counting sort by z
+  std::vector<int> by_z_;           // column search: voxel indices ordered by z
+  std::vector<int> column_voxels_;  // column search: voxel indices grouped by column, by z within one
   std::vector<char> visited_;
   std::vector<int> order_;
   std::vector<int> offsets_{0};
