@@ -40,7 +40,8 @@ def render_program(path):
         if b.get("aggregate_name", "median") != "median":
             continue
         name = b.get("run_name", b["name"])
-        parts = name.split("/")
+        # Fixed iteration counts ("/iterations:60") are part of the run name, not of the case.
+        parts = [p for p in name.split("/") if not p.startswith(("iterations:", "repeats:"))]
         if len(parts) < 3:
             parts = [parts[0], "-", parts[-1]] if len(parts) == 2 else [parts[0], "-", "veer"]
         table, case, impl = parts[0], "/".join(parts[1:-1]), parts[-1]
@@ -96,7 +97,7 @@ def main():
            "Every table runs veer and the library it replaces in the same binary on the same input.",
            "Times are medians; `(Nx)` is that implementation's median divided by veer's (above 1: veer is faster).",
            ""]
-    for path in sorted(results_dir.glob("*.json")):
+    for path in sorted(results_dir.glob("*_bench.json")):
         program = path.stem
         layer = program.removesuffix("_bench")
         doc += [f"## {program}", ""]

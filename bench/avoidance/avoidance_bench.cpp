@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "veer/avoidance/controller.hpp"
+#include "veer/collision/distance_monitor.hpp"
 #include "veer/io/scenario_file.hpp"
 #include "veer/perception/obstacle_pipeline.hpp"
 #include "veer/perception/voxel_hull.hpp"
@@ -63,8 +64,8 @@ struct BlockedCase {
   ObstacleSet obstacles;
 };
 
-// Random straight global paths (0.8-1.6 rad) through the arm's free workspace, each blocked by an 8 cm cube at
-// a random link (elbow to hand) 0.25-0.35 rad ahead of the arm. Fixed seed.
+// Random straight global paths (1.4-2.2 rad) through the arm's workspace, each blocked by an 8 cm cube at a random
+// link (forearm to hand) 0.3-0.6 rad ahead of the arm, the arm at least 12 cm from it. Fixed seed.
 std::vector<BlockedCase> blocked_suite(const veer::robot::RobotModel& robot, int count) {
   std::mt19937 rng(2024);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -79,16 +80,17 @@ std::vector<BlockedCase> blocked_suite(const veer::robot::RobotModel& robot, int
     return q;
   };
   veer::robot::LinkPoses poses(chain);
+  veer::collision::DistanceMonitor monitor(chain, robot.collision);
   std::vector<BlockedCase> suite;
   while (static_cast<int>(suite.size()) < count) {
     const VectorXd a = random_q();
     VectorXd b = random_q();
-    const double length = 0.8 + 0.8 * unit(rng);
+    const double length = 1.4 + 0.8 * unit(rng);
     b = a + length * (b - a).normalized();
     if (!chain.within_limits(std::span<const double>(b.data(), 7))) continue;
     JointPath path({a, b});
-    const double s_arm = 0.2 * length;
-    const double s_cube = s_arm + 0.25 + 0.1 * unit(rng);
+    const double s_arm = 0.1 * length;
+    const double s_cube = s_arm + 0.3 + 0.3 * unit(rng);
     const VectorXd q = path.at(s_cube);
     veer::robot::forward_kinematics(chain, std::span<const double>(q.data(), 7), poses);
     const int shape = static_cast<int>(robot.collision.shapes.size()) - 1 -
@@ -96,7 +98,12 @@ std::vector<BlockedCase> blocked_suite(const veer::robot::RobotModel& robot, int
     const auto& s = robot.collision.shapes[static_cast<std::size_t>(shape)];
     const Vector3d c = (poses.X_WL[s.link] * s.X_LS).translation();
     if (c.z() < -0.2) continue;  // below the table a workcell would have
-    suite.push_back({std::move(path), s_arm, cube_set(c, 0.08)});
+    ObstacleSet cube = cube_set(c, 0.08);
+    // The arm starts clear of the safe distance (otherwise it is a protective stop, not a re-plan).
+    monitor.set_obstacles(cube);
+    const VectorXd q_arm = path.at(s_arm);
+    if (monitor.measure(std::span<const double>(q_arm.data(), 7)).distance < 0.12) continue;
+    suite.push_back({std::move(path), s_arm, std::move(cube)});
   }
   return suite;
 }
@@ -120,25 +127,35 @@ void BM_Replan(benchmark::State& state) {
   static const std::vector<BlockedCase> suite = blocked_suite(robot, 60);
   ControllerConfig config;
   config.deadline_s = 0.0;
+  config.check_distance_m = 2.0;  // always check the path ahead: this measures the re-plan, not the trigger
   std::vector<double> replan_ms;
   long predicted = 0;
   long solved = 0;
+  long within_budget = 0;
   long blocked_goal = 0;
   std::size_t i = 0;
-  Controller controller(robot, {}, config);
   for (auto _ : state) {
+    // A fresh controller per case: no warm caches or obstacle tracks from the previous case.
+    state.PauseTiming();
     const BlockedCase& c = suite[i++ % suite.size()];
+    Controller controller(robot, {}, config);
+    state.ResumeTiming();
     const Decision d = step(controller, c.path, c.s_arm, c.obstacles, true);
     if (!d.predicted) continue;
     ++predicted;
     if (d.reason == veer::avoidance::Reason::kLocalGoalBlocked) ++blocked_goal;
     if (d.replan_attempted) replan_ms.push_back(1e3 * (d.times.local_goal_s + d.times.replan_s));
-    if (d.action == Action::kNewPath) ++solved;
+    if (d.action == Action::kNewPath) {
+      ++solved;
+      if (d.times.local_goal_s + d.times.replan_s <= config.plan_budget_s) ++within_budget;
+    }
   }
   std::sort(replan_ms.begin(), replan_ms.end());
   const auto attempts = static_cast<double>(replan_ms.size());
   state.counters["cases"] = static_cast<double>(suite.size());
+  state.counters["replans"] = attempts;
   state.counters["success_pct"] = attempts > 0 ? 100.0 * static_cast<double>(solved) / attempts : 0.0;
+  state.counters["within_20ms_pct"] = attempts > 0 ? 100.0 * static_cast<double>(within_budget) / attempts : 0.0;
   state.counters["replan_median_ms"] = attempts > 0 ? replan_ms[replan_ms.size() / 2] : 0.0;
   state.counters["replan_p95_ms"] = attempts > 0 ? replan_ms[static_cast<std::size_t>(0.95 * (attempts - 1))] : 0.0;
   state.counters["goal_blocked"] = static_cast<double>(blocked_goal);
@@ -150,7 +167,7 @@ void BM_Replan(benchmark::State& state) {
 void BM_StepClear(benchmark::State& state) {
   const veer::robot::RobotModel robot = veer::robot::baxter_arm(veer::robot::BaxterArm::kLeft);
   const JointPath path({VectorXd::Zero(7), (VectorXd(7) << 0.8, -0.3, 0.0, 0.9, 0.0, 0.9, 0.0).finished()});
-  const ObstacleSet set = cube_set(Vector3d(1.2, 1.0, 0.5), 0.2);
+  const ObstacleSet set = cube_set(Vector3d(1.5, 1.2, 0.9), 0.2);
   ControllerConfig config;
   Controller c(robot, {}, config);
   double s = 0.0;
@@ -188,14 +205,13 @@ void BM_StepNearPathFree(benchmark::State& state) {
   state.counters["free"] = d.predicted ? 0.0 : 1.0;
 }
 
-// Depth image to decision on the default demo's workcell at t = 1.5 s (the forearm in the arm's path):
+// Depth image to decision on the default demo's workcell at time t with the arm at a fraction of its path:
 // the pipeline (Kinect V2 frame, 2 cm voxels as in the demo) then the controller step.
-void BM_StepWithPerception(benchmark::State& state) {
+void BM_StepWithPerception(benchmark::State& state, double t, double path_fraction) {
   const veer::sim::Scenario sc = veer::io::parse_scenario(veer::sim::default_scenario_yaml(),
                                                           std::string(veer::sim::default_scenario_source()), ".");
-  const double t = 1.5;
   const JointPath path(sc.waypoints);
-  const double s = 0.35 * path.length();
+  const double s = path_fraction * path.length();
   const VectorXd q = path.at(s);
   veer::robot::LinkPoses poses(sc.robot.chain);
   veer::robot::forward_kinematics(sc.robot.chain, std::span<const double>(q.data(), 7), poses);
@@ -227,6 +243,7 @@ void BM_StepWithPerception(benchmark::State& state) {
   state.counters["perception_ms"] = perception_ms;
   state.counters["distance_m"] = d.closest ? d.closest->distance : -1.0;
   state.counters["path_checked"] = d.path_checked ? 1.0 : 0.0;
+  state.counters["replanned"] = d.replan_attempted ? 1.0 : 0.0;
 }
 
 }  // namespace
@@ -238,7 +255,10 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("controller_step/clear/veer", BM_StepClear)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("controller_step/near_path_free/veer", BM_StepNearPathFree)
       ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("controller_step/with_perception/veer", BM_StepWithPerception)
+  // The forearm still outside the workspace (t = 0.2 s), and reaching in ahead of the arm (t = 1.5 s: a re-plan).
+  benchmark::RegisterBenchmark("controller_step/with_perception_clear/veer", BM_StepWithPerception, 0.2, 0.0)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("controller_step/with_perception_replan/veer", BM_StepWithPerception, 1.5, 0.2)
       ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

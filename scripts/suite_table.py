@@ -1,0 +1,35 @@
+#!/usr/bin/env python3
+"""Markdown table of a `veer simulate --suite ... --report FILE` report, one row per scenario.
+
+    python3 scripts/suite_table.py docs/suite/avoid.json
+"""
+import json
+import sys
+
+
+def fmt(v, digits=3):
+    return "-" if v is None else f"{v:.{digits}f}"
+
+
+def main():
+    data = json.load(open(sys.argv[1]))
+    print("| scenario | collided | min clearance (m) | goal at (s) | replans | stops | slowdowns | cycle median / p99 (ms, wall) | cycle CPU median / p99 (ms) | outcome |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for r in data["scenarios"]:
+        feasible = r["expect"]["feasible"]
+        if r["collided"]:
+            outcome = "collision"
+        elif feasible:
+            outcome = "goal reached" if r["reached_goal"] else "goal NOT reached"
+        else:
+            outcome = "stopped and waited" if not r["reached_goal"] else "reached a blocked goal"
+        cycle = r.get("cycle_ms") or {}
+        cpu = r.get("cycle_cpu_ms") or {}
+        print(f"| {r['scenario']} | {'YES' if r['collided'] else 'no'} | {fmt(r['min_clearance'])} | "
+              f"{fmt(r['time_to_goal'], 2) if r['reached_goal'] else '-'} | {r['replans']} | {r['stops']} | "
+              f"{r['slowdowns']} | {fmt(cycle.get('median'), 1)} / {fmt(cycle.get('p99'), 1)} | "
+              f"{fmt(cpu.get('median'), 1)} / {fmt(cpu.get('p99'), 1)} | {outcome} |")
+
+
+if __name__ == "__main__":
+    main()
