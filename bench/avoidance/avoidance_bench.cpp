@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <vector>
 
+#include "collision_test_support.hpp"
+#include "fcl_ompl_replan.hpp"
 #include "veer/avoidance/controller.hpp"
 #include "veer/collision/distance_monitor.hpp"
 #include "veer/io/scenario_file.hpp"
@@ -16,6 +19,7 @@
 #include "veer/perception/voxel_key.hpp"
 #include "veer/robot/baxter.hpp"
 #include "veer/robot/forward_kinematics.hpp"
+#include "veer/robot/motion_bound.hpp"
 #include "veer/sim/default_scenario.hpp"
 #include "veer/sim/depth_camera_sim.hpp"
 
@@ -62,6 +66,16 @@ struct BlockedCase {
   JointPath path;
   double s_arm{0.0};
   ObstacleSet obstacles;
+  veer::geometry::PlacedShape truth;  // the cube itself, for the dense ground truth
+};
+
+// What a re-plan of a case has to solve, as veer's controller posed it: from the arm to its local goal, within its
+// sampling region, at its required clearance from the cube grown by the obstacle margin.
+struct ReplanProblem {
+  VectorXd start;
+  VectorXd local_goal;
+  veer::planning::JointBounds region;
+  double clearance_m{0.0};
 };
 
 // Random straight global paths (1.4-2.2 rad) through the arm's workspace, each blocked by an 8 cm cube at a random
@@ -103,7 +117,9 @@ std::vector<BlockedCase> blocked_suite(const veer::robot::RobotModel& robot, int
     monitor.set_obstacles(cube);
     const VectorXd q_arm = path.at(s_arm);
     if (monitor.measure(std::span<const double>(q_arm.data(), 7)).distance < 0.12) continue;
-    suite.push_back({std::move(path), s_arm, std::move(cube)});
+    veer::geometry::PlacedShape box{veer::geometry::Box::from_size(cube.obstacles[0].aabb_W.sizes())};
+    box.X_WS.translation() = cube.obstacles[0].aabb_W.center();
+    suite.push_back({std::move(path), s_arm, std::move(cube), box});
   }
   return suite;
 }
@@ -121,45 +137,156 @@ Decision step(Controller& c, const JointPath& path, double s, const ObstacleSet&
   return c.step(in);
 }
 
-// Local goal + re-plan + splice, case after case of the suite (20 ms budget, the default).
-void BM_Replan(benchmark::State& state) {
-  const veer::robot::RobotModel robot = veer::robot::baxter_arm(veer::robot::BaxterArm::kLeft);
-  static const std::vector<BlockedCase> suite = blocked_suite(robot, 60);
+const veer::robot::RobotModel& baxter() {
+  static const veer::robot::RobotModel robot = veer::robot::baxter_arm(veer::robot::BaxterArm::kLeft);
+  return robot;
+}
+
+ControllerConfig replan_config() {
   ControllerConfig config;
   config.deadline_s = 0.0;
   config.check_distance_m = 2.0;  // always check the path ahead: this measures the re-plan, not the trigger
-  std::vector<double> replan_ms;
+  return config;
+}
+
+const std::vector<BlockedCase>& suite() {
+  static const std::vector<BlockedCase> cases = blocked_suite(baxter(), 60);
+  return cases;
+}
+
+// Dense ground truth of a joint path against the cube (no link point moves more than 1 mm between samples):
+// its smallest clearance, m.
+double true_clearance(const std::vector<VectorXd>& waypoints, const veer::geometry::PlacedShape& cube) {
+  static const veer::robot::MotionBound bound(baxter().chain, baxter().collision);
+  return veer::test::dense_truth(baxter().chain, baxter().collision, bound, waypoints, std::span(&cube, 1), 0.0, 1e-3,
+                                 false)
+      .min_clearance;
+}
+
+// Counters shared by both sides: how many re-plans succeeded, within the budget, and how many of the paths
+// they produced come closer to the cube than required (dense ground truth) or touch it.
+struct ReplanTally {
+  std::vector<double> ms;
+  long attempts{0};
+  long solved{0};
+  long within_budget{0};
+  long too_close{0};
+  long touching{0};
+  void report(benchmark::State& state) {
+    std::sort(ms.begin(), ms.end());
+    const auto n = static_cast<double>(attempts);
+    state.counters["replans"] = n;
+    state.counters["success_pct"] = n > 0 ? 100.0 * static_cast<double>(solved) / n : 0.0;
+    state.counters["within_20ms_pct"] = n > 0 ? 100.0 * static_cast<double>(within_budget) / n : 0.0;
+    state.counters["replan_median_ms"] = ms.empty() ? 0.0 : ms[ms.size() / 2];
+    state.counters["replan_p95_ms"] = ms.empty() ? 0.0 : ms[static_cast<std::size_t>(0.95 * (ms.size() - 1))];
+    state.counters["paths_too_close"] = static_cast<double>(too_close);
+    state.counters["paths_touching"] = static_cast<double>(touching);
+  }
+};
+
+// veer's problem for each case (nullopt where it predicts no collision or finds no clear local goal), and its
+// local path's dense-ground-truth clearance; computed once.
+struct VeerOutcome {
+  std::optional<ReplanProblem> problem;
+  double local_path_clearance{0.0};
+};
+const std::vector<VeerOutcome>& veer_outcomes() {
+  static const std::vector<VeerOutcome> outcomes = [] {
+    std::vector<VeerOutcome> out;
+    for (const BlockedCase& c : suite()) {
+      Controller controller(baxter(), {}, replan_config());
+      const Decision d = step(controller, c.path, c.s_arm, c.obstacles, true);
+      VeerOutcome o;
+      if (d.action == Action::kNewPath && d.closest) {
+        const auto& w = d.path->waypoints();
+        std::vector<VectorXd> local(w.begin(), w.end() - 1);  // up to the local goal (the rest is the global path)
+        const ControllerConfig cfg = replan_config();
+        ReplanProblem p;
+        p.start = w.front();
+        p.local_goal = local.back();
+        p.clearance_m = std::clamp(d.closest->distance - 0.005, cfg.stop_distance_m, cfg.safe_distance_m);
+        p.region.lower = p.start.cwiseMin(p.local_goal).array() - cfg.plan_region_rad;
+        p.region.upper = p.start.cwiseMax(p.local_goal).array() + cfg.plan_region_rad;
+        for (int j = 0; j < 7; ++j) {
+          p.region.lower[j] = std::max(p.region.lower[j], baxter().chain.lower_limits()[j]);
+          p.region.upper[j] = std::min(p.region.upper[j], baxter().chain.upper_limits()[j]);
+        }
+        o.problem = p;
+        o.local_path_clearance = true_clearance(local, c.truth);
+      }
+      out.push_back(std::move(o));
+    }
+    return out;
+  }();
+  return outcomes;
+}
+
+// Local goal + re-plan + splice, case after case of the suite (20 ms budget, the default).
+void BM_Replan(benchmark::State& state) {
+  const ControllerConfig config = replan_config();
+  const auto& outcomes = veer_outcomes();
+  ReplanTally tally;
   long predicted = 0;
-  long solved = 0;
-  long within_budget = 0;
   long blocked_goal = 0;
   std::size_t i = 0;
   for (auto _ : state) {
     // A fresh controller per case: no warm caches or obstacle tracks from the previous case.
     state.PauseTiming();
-    const BlockedCase& c = suite[i++ % suite.size()];
-    Controller controller(robot, {}, config);
+    const std::size_t k = i++ % suite().size();
+    const BlockedCase& c = suite()[k];
+    Controller controller(baxter(), {}, config);
     state.ResumeTiming();
     const Decision d = step(controller, c.path, c.s_arm, c.obstacles, true);
     if (!d.predicted) continue;
     ++predicted;
     if (d.reason == veer::avoidance::Reason::kLocalGoalBlocked) ++blocked_goal;
-    if (d.replan_attempted) replan_ms.push_back(1e3 * (d.times.local_goal_s + d.times.replan_s));
-    if (d.action == Action::kNewPath) {
-      ++solved;
-      if (d.times.local_goal_s + d.times.replan_s <= config.plan_budget_s) ++within_budget;
+    if (!d.replan_attempted) continue;
+    ++tally.attempts;
+    const double seconds = d.times.local_goal_s + d.times.replan_s;
+    tally.ms.push_back(1e3 * seconds);
+    if (d.action != Action::kNewPath) continue;
+    ++tally.solved;
+    if (seconds <= config.plan_budget_s) ++tally.within_budget;
+    const auto& o = outcomes[k];
+    if (o.problem && o.local_path_clearance < o.problem->clearance_m + config.obstacle_margin_m - 1e-3) {
+      ++tally.too_close;
     }
+    if (o.problem && o.local_path_clearance < 0.0) ++tally.touching;
   }
-  std::sort(replan_ms.begin(), replan_ms.end());
-  const auto attempts = static_cast<double>(replan_ms.size());
-  state.counters["cases"] = static_cast<double>(suite.size());
-  state.counters["replans"] = attempts;
-  state.counters["success_pct"] = attempts > 0 ? 100.0 * static_cast<double>(solved) / attempts : 0.0;
-  state.counters["within_20ms_pct"] = attempts > 0 ? 100.0 * static_cast<double>(within_budget) / attempts : 0.0;
-  state.counters["replan_median_ms"] = attempts > 0 ? replan_ms[replan_ms.size() / 2] : 0.0;
-  state.counters["replan_p95_ms"] = attempts > 0 ? replan_ms[static_cast<std::size_t>(0.95 * (attempts - 1))] : 0.0;
+  tally.report(state);
+  state.counters["cases"] = static_cast<double>(suite().size());
   state.counters["goal_blocked"] = static_cast<double>(blocked_goal);
   state.counters["no_collision_predicted"] = static_cast<double>(state.iterations() - predicted);
+}
+
+// The same re-plans (start, local goal, region, clearance as veer posed them) the way MoveIt does them:
+// OMPL SimpleSetup + RRT-Connect, FCL distances for validity, OMPL's discrete motion validator.
+void BM_ReplanFclOmpl(benchmark::State& state) {
+  const ControllerConfig config = replan_config();
+  const auto& outcomes = veer_outcomes();
+  static std::vector<std::optional<double>> clearance(suite().size());  // dense truth of each solved path, once
+  ReplanTally tally;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % suite().size();
+    const auto& problem = outcomes[k].problem;
+    if (!problem) continue;
+    const veer::bench::FclOmplResult r = veer::bench::fcl_ompl_replan(
+        baxter(), suite()[k].obstacles, problem->region, problem->start, problem->local_goal, problem->clearance_m,
+        config.obstacle_margin_m, config.plan_budget_s);
+    ++tally.attempts;
+    tally.ms.push_back(1e3 * r.seconds);
+    if (!r.path) continue;
+    ++tally.solved;
+    if (r.seconds <= config.plan_budget_s) ++tally.within_budget;
+    state.PauseTiming();
+    if (!clearance[k]) clearance[k] = true_clearance(*r.path, suite()[k].truth);
+    state.ResumeTiming();
+    if (*clearance[k] < problem->clearance_m + config.obstacle_margin_m - 1e-3) ++tally.too_close;
+    if (*clearance[k] < 0.0) ++tally.touching;
+  }
+  tally.report(state);
 }
 
 // Steps without perception on a given obstacle set: clear (far obstacle), near with a free path ahead (the path
@@ -250,6 +377,9 @@ void BM_StepWithPerception(benchmark::State& state, double t, double path_fracti
 
 int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("replan/baxter_blocked_suite/veer", BM_Replan)
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(60);
+  benchmark::RegisterBenchmark("replan/baxter_blocked_suite/fcl_ompl", BM_ReplanFclOmpl)
       ->Unit(benchmark::kMillisecond)
       ->Iterations(60);
   benchmark::RegisterBenchmark("controller_step/clear/veer", BM_StepClear)->Unit(benchmark::kMicrosecond);

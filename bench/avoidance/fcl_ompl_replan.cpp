@@ -1,0 +1,94 @@
+#include "fcl_ompl_replan.hpp"
+
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/narrowphase/distance.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include <chrono>
+#include <memory>
+#include <variant>
+
+#include "veer/robot/forward_kinematics.hpp"
+
+namespace veer::bench {
+
+FclOmplResult fcl_ompl_replan(const robot::RobotModel& robot, const perception::ObstacleSet& obstacles,
+                              const planning::JointBounds& bounds, const Eigen::VectorXd& start,
+                              const Eigen::VectorXd& goal, double clearance_m, double margin_m, double budget_s) {
+  namespace ob = ompl::base;
+  namespace og = ompl::geometric;
+  using Clock = std::chrono::steady_clock;
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const auto t0 = Clock::now();
+  const int n = static_cast<int>(start.size());
+
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> links;
+  for (const auto& s : robot.collision.shapes) {
+    const auto& c = std::get<geometry::Cylinder>(s.shape);
+    links.push_back(std::make_shared<fcl::Cylinderd>(c.radius + s.padding, c.length + 2.0 * s.padding));
+  }
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> hulls;
+  for (const auto& o : obstacles.obstacles) {
+    auto vertices =
+        std::make_shared<std::vector<fcl::Vector3d>>(o.hull_W.vertices().begin(), o.hull_W.vertices().end());
+    auto faces = std::make_shared<std::vector<int>>();
+    for (const auto& t : o.hull_W.triangles()) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+    hulls.push_back(std::make_shared<fcl::Convexd>(vertices, static_cast<int>(o.hull_W.triangles().size()), faces));
+  }
+  robot::LinkPoses poses(robot.chain);
+  std::vector<Eigen::Isometry3d> X_WS(links.size());
+  const double required = clearance_m + margin_m;
+  const auto valid = [&](const double* values) {
+    robot::forward_kinematics(robot.chain, std::span<const double>(values, static_cast<std::size_t>(n)), poses);
+    robot::shape_poses(robot.collision, poses, X_WS);
+    for (std::size_t s = 0; s < links.size(); ++s) {
+      for (const auto& h : hulls) {
+        fcl::DistanceRequestd request;
+        fcl::DistanceResultd result;
+        if (fcl::distance(links[s].get(), X_WS[s], h.get(), Eigen::Isometry3d::Identity(), request, result) <
+            required) {
+          return false;
+        }
+      }
+    }
+    return true;
+  };
+
+  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+  ob::RealVectorBounds rb(n);
+  for (int j = 0; j < n; ++j) {
+    rb.setLow(j, bounds.lower[j]);
+    rb.setHigh(j, bounds.upper[j]);
+  }
+  space->setBounds(rb);
+  og::SimpleSetup ss(space);
+  ss.setStateValidityChecker(
+      [&](const ob::State* s) { return valid(s->as<ob::RealVectorStateSpace::StateType>()->values); });
+  ss.setPlanner(std::make_shared<og::RRTConnect>(ss.getSpaceInformation()));
+  ob::ScopedState<> from(space), to(space);
+  for (int j = 0; j < n; ++j) {
+    from[j] = start[j];
+    to[j] = goal[j];
+  }
+  ss.setStartAndGoalStates(from, to);
+  FclOmplResult out;
+  if (ss.solve(budget_s) == ob::PlannerStatus::EXACT_SOLUTION) {
+    const double left = budget_s - std::chrono::duration<double>(Clock::now() - t0).count();
+    if (left > 0.0) ss.simplifySolution(left);
+    const og::PathGeometric& p = ss.getSolutionPath();
+    std::vector<Eigen::VectorXd> w;
+    for (std::size_t i = 0; i < p.getStateCount(); ++i) {
+      w.emplace_back(
+          Eigen::Map<const Eigen::VectorXd>(p.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values, n));
+    }
+    out.path = std::move(w);
+  }
+  out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace veer::bench
