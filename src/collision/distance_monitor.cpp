@@ -104,6 +104,7 @@ void DistanceMonitor::set_obstacles(const perception::ObstacleSet& set) {
     seen_hulls_.resize(stride);
     bounds_.resize(stride);
     order_.reserve(static_cast<std::size_t>(shape_count_) * stride);
+    pair_bound_.reserve(static_cast<std::size_t>(shape_count_) * stride);
     for (auto& h : seen_hulls_) h.clear();
     cache_stride_ = stride;
   }
@@ -182,27 +183,34 @@ const MonitorResult& DistanceMonitor::measure(const robot::LinkPoses& poses, con
                                              : Eigen::Vector3d(request.obstacle_shift_W + request.obstacle_shifts_W[o]);
   };
 
-  // Broad phase: a lower bound per pair, sorted by insertion from last call's order.
+  // Broad phase: a lower bound per pair, shape by shape (the shape's world axis and origin once,
+  // each obstacle's shifted volumes from the set), then sorted by insertion from last call's order.
   const int pairs = shape_count_ * obstacle_count_;
   if (static_cast<int>(order_.size()) != pairs) {
     order_.clear();
-    for (int p = 0; p < pairs; ++p) order_.push_back({0.0, p});
+    for (int p = 0; p < pairs; ++p) order_.push_back({0.0, p, p / obstacle_count_, p % obstacle_count_});
   }
-  for (auto& entry : order_) {
-    const int s = entry.pair / obstacle_count_;
-    const int o = entry.pair % obstacle_count_;
-    const Eigen::Vector3d shift = shift_of(o);
-    const ObstacleBound& b = bounds_[o];
+  pair_bound_.resize(pairs);  // capacity reserved in set_obstacles(): no allocation
+  for (int s = 0; s < shape_count_; ++s) {
     const Eigen::Vector3d p_WS = X_WS_[s].translation();
-    const double by_ball = point_box_distance(p_WS, b.lo + shift, b.hi + shift) - shape_radius_[s];
-    // Closest point of the shape's axis segment to the hull ball's centre.
     const Eigen::Vector3d axis_W = X_WS_[s].linear().col(2);
-    const Eigen::Vector3d to_centre = b.centre + shift - p_WS;
     const double h = shape_segment_[s].half_length;
-    const double along = std::clamp(to_centre.dot(axis_W), -h, h);
-    const double by_capsule = (to_centre - along * axis_W).norm() - shape_segment_[s].radius - b.radius;
-    entry.lower_bound = std::max(by_ball, by_capsule) - hull_margin;
+    const double ball_radius = shape_radius_[s] + hull_margin;
+    const double capsule_radius = shape_segment_[s].radius + hull_margin;
+    double* bound = pair_bound_.data() + static_cast<std::size_t>(s) * obstacle_count_;
+    for (int o = 0; o < obstacle_count_; ++o) {
+      const ObstacleBound& b = bounds_[o];
+      // In the obstacle's frame (shifted): the shape origin against the box, the shape's axis
+      // segment against the ball.
+      const Eigen::Vector3d p = p_WS - shift_of(o);
+      const double by_ball = point_box_distance(p, b.lo, b.hi) - ball_radius;
+      const Eigen::Vector3d to_centre = b.centre - p;
+      const double along = std::clamp(to_centre.dot(axis_W), -h, h);
+      const double by_capsule = (to_centre - along * axis_W).norm() - capsule_radius - b.radius;
+      bound[o] = std::max(by_ball, by_capsule);
+    }
   }
+  for (auto& entry : order_) entry.lower_bound = pair_bound_[entry.pair];
   for (std::size_t i = 1; i < order_.size(); ++i) {
     const PairOrder e = order_[i];
     std::size_t j = i;
@@ -220,8 +228,8 @@ const MonitorResult& DistanceMonitor::measure(const robot::LinkPoses& poses, con
   std::fill(link_distance_.begin(), link_distance_.end(), kInf);
   geometry::DistanceOptions gjk = options_.gjk;
   for (const auto& entry : order_) {
-    const int s = entry.pair / obstacle_count_;
-    const int o = entry.pair % obstacle_count_;
+    const int s = entry.shape;
+    const int o = entry.obstacle;
     const int link = model_.shapes[s].link;
     double& link_best = link_distance_[link];
     const double to_beat = request.per_link ? link_best : r.distance;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "veer/error.hpp"
@@ -82,17 +83,25 @@ void ConvexPolytope::build_adjacency(const std::vector<std::vector<int>>& neighb
     const int i = support_index(d);
     if (std::find(seeds_.begin(), seeds_.end(), i) == seeds_.end()) seeds_.push_back(i);
   }
-  // Direction table of start_vertex(): the support at each cell centre, by a full scan.
+  walk_.clear();
+  for (int j : neighbours_) walk_.push_back({vertices_[j].x(), vertices_[j].y(), vertices_[j].z(), j});
+  // Direction table of start_vertex(): the support at each cell centre. About one cell per six
+  // vertices keeps the table's answer within a step or two of the true support on any hull size.
+  start_cells_ = std::clamp(static_cast<int>(std::lround(std::sqrt(vertices_.size() / 6.0))), 1, 16);
   start_table_.clear();
+  int previous = support_index(Eigen::Vector3d::UnitX());
   for (int face = 0; face < 6; ++face) {
     const int axis = face / 2;
-    for (int i = 0; i < kStartCells; ++i) {
-      for (int j = 0; j < kStartCells; ++j) {
+    for (int i = 0; i < start_cells_; ++i) {
+      for (int j = 0; j < start_cells_; ++j) {
         Eigen::Vector3d d;
         d[axis] = face % 2 == 0 ? 1.0 : -1.0;
-        d[(axis + 1) % 3] = -1.0 + (2.0 * i + 1.0) / kStartCells;
-        d[(axis + 2) % 3] = -1.0 + (2.0 * j + 1.0) / kStartCells;
-        start_table_.push_back(support_index(d));
+        d[(axis + 1) % 3] = -1.0 + (2.0 * i + 1.0) / start_cells_;
+        d[(axis + 2) % 3] = -1.0 + (2.0 * j + 1.0) / start_cells_;
+        // Neighbouring cells have nearby supports: climbing from the previous cell's answer is
+        // exact (see climb_support_index) and far cheaper than a scan on large hulls.
+        previous = climb_from(d, previous);
+        start_table_.push_back(previous);
       }
     }
   }

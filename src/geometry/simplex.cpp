@@ -12,7 +12,8 @@ using Points = std::array<Eigen::Vector3d, 4>;
 
 // True when a and b are both strictly positive or both strictly negative; a zero never matches,
 // so a point exactly on a facet's plane sends the search to that facet (which contains it).
-bool same_sign(double a, double b) { return (a > 0.0 && b > 0.0) || (a < 0.0 && b < 0.0); }
+// Bitwise operators: no branches (the outcome is unpredictable inside GJK).
+bool same_sign(double a, double b) { return ((a > 0.0) & (b > 0.0)) | ((a < 0.0) & (b < 0.0)); }
 
 SimplexSolution vertex(const Points& w, int i) {
   SimplexSolution s;
@@ -48,46 +49,58 @@ void keep_closest(SimplexSolution& best, double& best_sq, const SimplexSolution&
   }
 }
 
+// Signed areas of the triangles (p b c), (a p c), (a b p) projected on the coordinate plane (X, Y):
+// the barycentric numerators of p in the triangle (a b c) with that plane's orientation.
+template <int X, int Y>
+std::array<double, 3> projected_areas(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                                      const Eigen::Vector3d& p) {
+  auto area = [](double ux, double uy, double vx, double vy, double wx, double wy) {
+    return (vx - ux) * (wy - uy) - (vy - uy) * (wx - ux);
+  };
+  return {area(p[X], p[Y], b[X], b[Y], c[X], c[Y]), area(a[X], a[Y], p[X], p[Y], c[X], c[Y]),
+          area(a[X], a[Y], b[X], b[Y], p[X], p[Y])};
+}
+
 // Triangle w[i] w[j] w[k] (S2D). With `newest_last`, w[k] is GJK's newest point and the edge
 // w[i] w[j] (the previous simplex) cannot hold the closest point, so it is not searched.
 SimplexSolution triangle(const Points& w, int i, int j, int k, bool newest_last) {
-  const std::array<int, 3> id = {i, j, k};
-  const Eigen::Vector3d n = (w[j] - w[i]).cross(w[k] - w[i]);
+  const Eigen::Vector3d& a = w[i];
+  const Eigen::Vector3d& b = w[j];
+  const Eigen::Vector3d& c = w[k];
+  const Eigen::Vector3d n = (b - a).cross(c - a);
   const double nn = n.squaredNorm();
   if (nn > 0.0) {
     // Projection of the origin on the triangle's plane, then signed areas in the coordinate plane
     // where the triangle's projection is largest (|n_axis| maximal): best-conditioned 2D problem.
-    const Eigen::Vector3d p0 = (w[i].dot(n) / nn) * n;
-    int axis = 0;
-    if (std::abs(n.y()) > std::abs(n[axis])) axis = 1;
-    if (std::abs(n.z()) > std::abs(n[axis])) axis = 2;
-    const int x = (axis + 1) % 3;
-    const int y = (axis + 2) % 3;
-    auto area = [x, y](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-      return (b[x] - a[x]) * (c[y] - a[y]) - (b[y] - a[y]) * (c[x] - a[x]);
-    };
+    const Eigen::Vector3d p0 = (a.dot(n) / nn) * n;
+    const Eigen::Vector3d m = n.cwiseAbs();
+    const int axis = m.x() >= m.y() ? (m.x() >= m.z() ? 0 : 2) : (m.y() >= m.z() ? 1 : 2);
     const double mu = n[axis];
-    const std::array<double, 3> c = {area(p0, w[j], w[k]), area(w[i], p0, w[k]), area(w[i], w[j], p0)};
-    if (same_sign(mu, c[0]) && same_sign(mu, c[1]) && same_sign(mu, c[2])) {
+    const std::array<double, 3> area = axis == 0   ? projected_areas<1, 2>(a, b, c, p0)
+                                       : axis == 1 ? projected_areas<2, 0>(a, b, c, p0)
+                                                   : projected_areas<0, 1>(a, b, c, p0);
+    const double c0 = area[0];
+    const double c1 = area[1];
+    const double c2 = area[2];
+    const bool in0 = same_sign(mu, c0);
+    const bool in1 = same_sign(mu, c1);
+    const bool in2 = same_sign(mu, c2);
+    if (in0 && in1 && in2) {
       SimplexSolution s;
       s.count = 3;
       s.index = {i, j, k, 0};
-      s.v.setZero();
-      for (int m = 0; m < 3; ++m) {
-        s.lambda[m] = c[m] / mu;
-        s.v += s.lambda[m] * w[id[m]];
-      }
+      const double inv = 1.0 / mu;
+      s.lambda = {c0 * inv, c1 * inv, c2 * inv, 0.0};
+      s.v = s.lambda[0] * a + s.lambda[1] * b + s.lambda[2] * c;
       return s;
     }
-    // The projection lies outside the edge opposite each vertex m whose area has the wrong sign:
-    // the closest point is on one of those edges.
+    // The projection lies outside the edge opposite each vertex whose area has the wrong sign: the
+    // closest point is on one of those edges (edge jk opposite i, ik opposite j, ij opposite k).
     SimplexSolution best;
     double best_sq = INFINITY;
-    for (int m = 0; m < 3; ++m) {
-      if (same_sign(mu, c[m]) || (newest_last && m == 2)) continue;
-      const auto [lo, hi] = std::minmax(id[(m + 1) % 3], id[(m + 2) % 3]);
-      keep_closest(best, best_sq, segment(w, lo, hi));
-    }
+    if (!in0) keep_closest(best, best_sq, segment(w, std::min(j, k), std::max(j, k)));
+    if (!in1) keep_closest(best, best_sq, segment(w, std::min(i, k), std::max(i, k)));
+    if (!in2 && !newest_last) keep_closest(best, best_sq, segment(w, std::min(i, j), std::max(i, j)));
     if (best.count > 0) return best;
   }
   // Collinear or repeated points: the closest point is on an edge.

@@ -434,5 +434,40 @@ TEST(PolytopeSupport, HillClimbFindsTheScanMaximum) {
   }
 }
 
+// The direction table grows with the vertex count (1 x 1 up to 16 x 16 cells per cube face) and
+// is filled by climbing from cell to cell: on every table size its start vertex and the climb from
+// it must reach the scan's maximum, also for a flat polygon given by ring adjacency.
+TEST(PolytopeSupport, DirectionTableStartsLeadToTheScanMaximum) {
+  const unsigned seed = 23;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  std::vector<ConvexPolytope> hulls;
+  for (int n : {5, 9, 40, 300, 1000, 3000}) hulls.push_back(test::ellipsoid_polytope(rng, n, {0.3, 0.1, 0.02}));
+  std::vector<Eigen::Vector3d> ring;
+  std::vector<std::vector<int>> ring_neighbours;
+  for (int k = 0; k < 60; ++k) {
+    ring.emplace_back(std::cos(0.1 * M_PI * k / 3.0), 0.5 * std::sin(0.1 * M_PI * k / 3.0), 0.0);
+    ring_neighbours.push_back({(k + 59) % 60, (k + 1) % 60});
+  }
+  hulls.push_back(ConvexPolytope::from_adjacency(ring, ring_neighbours));
+  for (std::size_t h = 0; h < hulls.size(); ++h) {
+    const ConvexPolytope& hull = hulls[h];
+    for (int k = 0; k < 400; ++k) {
+      const Vector3d d(g(rng), g(rng), g(rng));
+      const int start = hull.start_vertex(d);
+      ASSERT_GE(start, 0) << "seed " << seed << " hull " << h;
+      ASSERT_LT(start, hull.vertex_count()) << "seed " << seed << " hull " << h;
+      const double best = hull.vertices()[hull.support_index(d)].dot(d);
+      EXPECT_NEAR(hull.vertices()[hull.climb_support_index(d, -1)].dot(d), best, 1e-15)
+          << "seed " << seed << " hull " << h << " k " << k;
+    }
+    // Zero and non-finite directions still give a valid start.
+    for (const Vector3d& d : {Vector3d::Zero().eval(), Vector3d::Constant(std::nan("")).eval()}) {
+      const int start = hull.start_vertex(d);
+      EXPECT_TRUE(start >= 0 && start < hull.vertex_count()) << "hull " << h;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace veer::geometry

@@ -35,6 +35,25 @@ TEST(Simplex, ClosestPointIsOptimalForRandomSimplices) {
   }
 }
 
+// GJK's call: the newest point w[count-1] lies strictly on the origin's side of the previous
+// simplex's closest point v (v·w < v·v), and the shortcut that skips the previous facet must still
+// find the closest point of the whole simplex.
+TEST(Simplex, NewestLastShortcutKeepsTheClosestPoint) {
+  int checked = 0;
+  for (unsigned seed = 0; seed < 4000; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const int count = 2 + static_cast<int>(seed % 3);
+    std::array<Eigen::Vector3d, 4> w;
+    for (auto& p : w) p = Eigen::Vector3d(u(rng), u(rng), u(rng)) + Eigen::Vector3d(0.0, 0.0, 0.5);
+    const Eigen::Vector3d v = closest_point_to_origin(w, count - 1).v;
+    if (!(w[count - 1].dot(v) < v.squaredNorm() - 1e-9)) continue;  // precondition not met: not GJK's case
+    ++checked;
+    expect_closest(w, count, closest_point_to_origin(w, count, true), seed);
+  }
+  EXPECT_GT(checked, 1000);
+}
+
 TEST(Simplex, OriginInsideTetrahedronKeepsAllFour) {
   const std::array<Eigen::Vector3d, 4> w = {Eigen::Vector3d(1, 0, -0.5), Eigen::Vector3d(-1, 1, -0.5),
                                             Eigen::Vector3d(-1, -1, -0.5), Eigen::Vector3d(0, 0, 1)};

@@ -122,7 +122,9 @@ class DistanceMonitor {
   };
   struct PairOrder {
     double lower_bound;
-    int pair;
+    int pair;  // shape * obstacle_count_ + obstacle
+    int shape;
+    int obstacle;
   };
   void fail(MonitorStatus status);
 
@@ -142,6 +144,7 @@ class DistanceMonitor {
   int cache_stride_{0};                                   // obstacle slots per shape in caches_
   std::vector<geometry::DistanceCache> caches_;           // [shape * cache_stride_ + obstacle]
   std::vector<PairOrder> order_;
+  std::vector<double> pair_bound_;  // broad-phase lower bound per pair, [shape * obstacle_count_ + obstacle]
   std::vector<double> link_distance_;
   MonitorResult result_;
 };

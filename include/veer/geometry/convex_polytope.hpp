@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -40,57 +41,44 @@ class ConvexPolytope {
   [[nodiscard]] int support_index(const Eigen::Vector3d& d) const;
 
   /// Index of a farthest vertex in direction `d`, by steepest-ascent hill climbing over the vertex
-  /// adjacency from vertex `start` (a vertex index, e.g. the previous answer; out of range: the best
-  /// of `seed_vertices()`). On a convex hull's edge graph a vertex no neighbour of which reaches
+  /// adjacency from the better of vertex `start` (a vertex index, e.g. the previous answer; out of
+  /// range: ignored) and `start_vertex(d)`. On a convex hull's edge graph a vertex no neighbour of which reaches
   /// further is a global maximum, so the answer equals `support_index(d)` up to ties. Touches only
   /// the vertices on the walk: no per-vertex state, no allocation.
   [[nodiscard]] int climb_support_index(const Eigen::Vector3d& d, int start) const {
-    // Plain scalar code over raw arrays: this is the innermost loop of every GJK query.
-    const double* xyz = vertices_.front().data();  // Vector3d is three packed doubles
-    const double dx = d.x();
-    const double dy = d.y();
-    const double dz = d.z();
-    auto dot = [xyz, dx, dy, dz](int i) { return xyz[3 * i] * dx + xyz[3 * i + 1] * dy + xyz[3 * i + 2] * dz; };
-    const int n = vertex_count();
     // Start from the better of the caller's vertex and the direction table's: within one GJK query
     // the directions swing widely at first, across queries they barely move.
     int best = start_vertex(d);
-    double best_dot = dot(best);
-    if (start >= 0 && start < n && start != best) {
-      const double s = dot(start);
-      if (s > best_dot) {
-        best_dot = s;
-        best = start;
-      }
+    if (start >= 0 && start < vertex_count() && start != best) {
+      const Eigen::Vector3d& a = vertices_[start];
+      const Eigen::Vector3d& b = vertices_[best];
+      if (a.x() * d.x() + a.y() * d.y() + a.z() * d.z() > b.x() * d.x() + b.y() * d.y() + b.z() * d.z()) best = start;
     }
-    const int* offsets = offsets_.data();
-    const int* neighbours = neighbours_.data();
-    // Each step strictly increases the dot product, so no vertex is visited twice: at most n steps.
-    for (int step = 0; step < n; ++step) {
-      const int from = best;
-      for (int k = offsets[from], end = offsets[from + 1]; k < end; ++k) {
-        const int j = neighbours[k];
-        const double s = dot(j);
-        if (s > best_dot) {
-          best_dot = s;
-          best = j;
-        }
-      }
-      if (best == from) break;
-    }
-    return best;
+    return climb_from(d, best);
   }
 
-  /// A vertex near the support in direction `d`, from a table of the supports at the centres of
-  /// 96 cells of the direction cube (4 x 4 per face); a start for hill climbing. O(1).
+  /// A vertex near the support in direction `d`, from a table of the supports at the centres of the
+  /// cells of a grid on the direction cube (finer for larger polytopes, up to 16 x 16 cells per
+  /// face); a start for hill climbing. O(1).
   [[nodiscard]] int start_vertex(const Eigen::Vector3d& d) const {
-    const Eigen::Vector3d m = d.cwiseAbs();
-    const int axis = m.x() >= m.y() ? (m.x() >= m.z() ? 0 : 2) : (m.y() >= m.z() ? 1 : 2);
-    if (!(m[axis] > 0.0)) return start_table_[0];  // zero or NaN direction
-    const double inv = 0.5 * kStartCells / m[axis];
-    auto cell = [inv](double c) { return std::min(static_cast<int>(c * inv + 0.5 * kStartCells), kStartCells - 1); };
-    const int face = 2 * axis + (d[axis] < 0.0 ? 1 : 0);
-    return start_table_[(face * kStartCells + cell(d[(axis + 1) % 3])) * kStartCells + cell(d[(axis + 2) % 3])];
+    const double ax = std::abs(d.x());
+    const double ay = std::abs(d.y());
+    const double az = std::abs(d.z());
+    // The dominant axis picks the cube face; the other two components (in cyclic order) the cell.
+    double m, u, v;
+    int face;
+    if (ax >= ay && ax >= az) {
+      m = ax, u = d.y(), v = d.z(), face = d.x() < 0.0 ? 1 : 0;
+    } else if (ay >= az) {
+      m = ay, u = d.z(), v = d.x(), face = d.y() < 0.0 ? 3 : 2;
+    } else {
+      m = az, u = d.x(), v = d.y(), face = d.z() < 0.0 ? 5 : 4;
+    }
+    if (!(m > 0.0)) return start_table_[0];  // zero or NaN direction
+    const int cells = start_cells_;
+    const double inv = 0.5 * cells / m;
+    auto cell = [inv, cells](double c) { return std::min(static_cast<int>(c * inv + 0.5 * cells), cells - 1); };
+    return start_table_[(face * cells + cell(u)) * cells + cell(v)];
   }
 
   /// Vertices extreme along 14 fixed directions (the 6 axes and 8 cube diagonals, local frame),
@@ -106,11 +94,44 @@ class ConvexPolytope {
   ConvexPolytope() = default;
   void build_adjacency(const std::vector<std::vector<int>>& neighbours);
 
+  // One neighbour of a vertex with its coordinates copied in: the climb reads a vertex's
+  // neighbours as one contiguous run, without a second indirection to the vertex array.
+  struct WalkEntry {
+    double x, y, z;
+    int index;
+  };
+
+  // Steepest-ascent climb from vertex `best` (valid index) over the vertex adjacency.
+  [[nodiscard]] int climb_from(const Eigen::Vector3d& d, int best) const {
+    // Plain scalar code over raw arrays: this is the innermost loop of every GJK query.
+    const double dx = d.x();
+    const double dy = d.y();
+    const double dz = d.z();
+    const Eigen::Vector3d& b = vertices_[best];
+    double best_dot = b.x() * dx + b.y() * dy + b.z() * dz;
+    const int* offsets = offsets_.data();
+    const WalkEntry* walk = walk_.data();
+    // Each step strictly increases the dot product, so no vertex is visited twice: at most n steps.
+    for (int step = 0, n = vertex_count(); step < n; ++step) {
+      const int from = best;
+      for (const WalkEntry *e = walk + offsets[from], *end = walk + offsets[from + 1]; e != end; ++e) {
+        const double s = e->x * dx + e->y * dy + e->z * dz;
+        if (s > best_dot) {
+          best_dot = s;
+          best = e->index;
+        }
+      }
+      if (best == from) break;
+    }
+    return best;
+  }
+
   std::vector<Eigen::Vector3d> vertices_;
   std::vector<std::array<int, 3>> triangles_;
   std::vector<int> offsets_;  // CSR: neighbours of i are neighbours_[offsets_[i] .. offsets_[i+1])
   std::vector<int> neighbours_;
-  static constexpr int kStartCells = 4;  // per cube-face side, see start_vertex()
+  std::vector<WalkEntry> walk_;  // neighbours_ with their coordinates, same CSR offsets
+  int start_cells_{1};           // per cube-face side, see start_vertex()
   std::vector<int> seeds_;
   std::vector<int> start_table_;
   Eigen::Vector3d centroid_{Eigen::Vector3d::Zero()};
