@@ -7,5 +7,6 @@ veer_add_layer(avoidance
     obstacle_checker.cpp
     obstacle_motion.cpp
     controller.cpp
+    global_path.cpp
   PUBLIC_DEPS veer::collision veer::planning veer::perception veer::robot veer::geometry
   PRIVATE_DEPS yaml-cpp)

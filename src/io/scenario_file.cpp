@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "veer/avoidance/global_path.hpp"
 #include "veer/error.hpp"
 #include "veer/robot/baxter.hpp"
 #include "veer/robot/urdf.hpp"
@@ -35,7 +36,8 @@ class Parser {
                          "goal",      "path",        "speed_scale",  "max_acceleration",
                          "camera",    "static",      "obstacles",    "safe_distance",
                          "duration",  "seed",        "control_rate", "simulate_delay",
-                         "workspace", "perception",  "controller",   "expect"});
+                         "workspace", "perception",  "controller",   "expect",
+                         "plan"});
 
     const std::string name = string(required(root, "name"), "name");
     if (name.empty()) fail("name", "must not be empty");
@@ -105,6 +107,8 @@ class Parser {
       s.scene.add_obstacle(obstacle_name, std::move(placed), std::move(motion));
     }
 
+    if (const YAML::Node p = root["plan"]) plan_global(p, s, root["goal"].IsDefined());
+
     if (root["safe_distance"]) {
       s.safe_distance = number(root["safe_distance"], "safe_distance");
       if (!(s.safe_distance > 0.0)) fail("safe_distance", "must be positive (m)");
@@ -137,6 +141,39 @@ class Parser {
   }
 
  private:
+  // `plan`: the global path from start to goal is planned against the static shapes instead of the straight line.
+  void plan_global(const YAML::Node& node, sim::Scenario& s, bool has_goal) {
+    if (!has_goal) fail("plan", "needs 'goal' (a given 'path' is followed as it is)");
+    only_keys(node, "plan", {"planner", "clearance", "budget", "seed"});
+    planning::PlannerOptions options = planning::global_planner_options();
+    if (node["planner"]) options.planner = string(node["planner"], "plan.planner");
+    double clearance = 0.02;
+    if (node["clearance"]) {
+      clearance = number(node["clearance"], "plan.clearance");
+      if (!(clearance >= 0.0)) fail("plan.clearance", "must be >= 0 (m)");
+    }
+    if (node["budget"]) {
+      options.time_budget_s = number(node["budget"], "plan.budget");
+      if (!(options.time_budget_s > 0.0 && options.time_budget_s <= 60.0)) fail("plan.budget", "must be in (0, 60] s");
+    }
+    const std::uint64_t seed = node["seed"] ? unsigned_integer(node["seed"], "plan.seed") : 1;
+    if (seed > 0xffffffffULL) fail("plan.seed", "must be below 2^32");
+    std::vector<geometry::PlacedShape> statics;
+    s.scene.static_shapes(statics);
+    planning::PlanResult r;
+    try {
+      r = avoidance::plan_global_path(s.robot, statics, s.waypoints.front(), s.waypoints.back(), clearance, options,
+                                      static_cast<std::uint32_t>(seed));
+    } catch (const InputError& e) {
+      fail("plan", e.what());
+    }
+    if (r.status != planning::PlanStatus::kSolved || !r.path) {
+      fail("plan", std::string("no global path from start to goal clear of the static shapes: ") +
+                       planning::to_string(r.status) + " within " + text(options.time_budget_s) + " s");
+    }
+    s.waypoints = r.path->waypoints();
+  }
+
   [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
     throw InputError(where_ + ": " + field + ": " + problem);
   }

@@ -1,0 +1,34 @@
+#include "veer/avoidance/global_path.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "veer/avoidance/obstacle_checker.hpp"
+#include "veer/avoidance/static_obstacles.hpp"
+#include "veer/error.hpp"
+
+namespace veer::avoidance {
+
+planning::PlanResult plan_global_path(const robot::RobotModel& robot,
+                                      std::span<const geometry::PlacedShape> static_scene, const Eigen::VectorXd& start,
+                                      const Eigen::VectorXd& goal, double clearance_m,
+                                      const planning::PlannerOptions& options, std::uint32_t seed) {
+  if (!(std::isfinite(clearance_m) && clearance_m >= 0.0)) {
+    throw InputError("global path: clearance must be >= 0 m, got " + std::to_string(clearance_m));
+  }
+  const robot::KinematicChain& chain = robot.chain;
+  planning::JointBounds bounds{Eigen::VectorXd(chain.dof()), Eigen::VectorXd(chain.dof())};
+  for (int j = 0; j < chain.dof(); ++j) {
+    bounds.lower[j] = chain.lower_limits()[j];
+    bounds.upper[j] = chain.upper_limits()[j];
+  }
+  // Nothing is perceived yet: an empty, usable obstacle set, so that only the static scene constrains the path.
+  perception::ObstacleSet nothing;
+  nothing.status = perception::FrameStatus::kOk;
+  ObstacleChecker checker(chain, robot.collision, static_obstacle_set(static_scene));
+  checker.set_obstacles(&nothing);
+  checker.set_requirements(0.0, 0.0, clearance_m);
+  return planning::plan_global(bounds, start, goal, checker, checker, options, seed);
+}
+
+}  // namespace veer::avoidance
