@@ -349,6 +349,7 @@ bool Controller::Impl::evade(const ControllerInput& in, double distance, Decisio
   evasion_target = candidates[static_cast<std::size_t>(chosen)];
   evasion_clearance = std::min(config.safe_distance_m, chosen_clearance);
   issue(d, std::move(waypoints), Reason::kEvading);
+  d.path_speed_scale = config.evade_speed_scale;
   return true;
 }
 

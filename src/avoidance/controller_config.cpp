@@ -75,6 +75,8 @@ void ControllerConfig::validate(const std::string& where) const {
   bool known = false;
   for (const std::string& name : planning::available_planners()) known = known || name == planner;
   check(known, where, "planner", "unknown planner '" + planner + "'");
+  check(std::isfinite(evade_speed_scale) && evade_speed_scale > 0.0 && evade_speed_scale <= 1.0, where, "evade_speed",
+        "must be in (0, 1]");
   check(std::isfinite(plan_region_rad) && plan_region_rad > 0.0, where, "plan_region", "must be > 0");
   check(std::isfinite(plan_budget_s) && plan_budget_s > 0.0, where, "plan_budget", "must be > 0");
   check(plan_max_iterations >= 0, where, "plan_max_iterations", "must be >= 0");
@@ -116,6 +118,7 @@ ControllerConfig parse_controller_config(const std::string& yaml_text, const std
       {"resume_distance", real(c.resume_distance_m)},
       {"min_speed_factor", real(c.min_speed_factor)},
       {"plan_region", real(c.plan_region_rad)},
+      {"evade_speed", real(c.evade_speed_scale)},
       {"plan_budget", real(c.plan_budget_s)},
       {"stale_timeout", real(c.stale_timeout_s)},
       {"deadline", real(c.deadline_s)},

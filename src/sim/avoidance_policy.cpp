@@ -68,6 +68,7 @@ Decision AvoidancePolicy::step(const PolicyInput& input) {
   d.action = action_of(a.action);
   if (a.path) d.path = std::move(a.path);
   d.speed_factor = a.speed_factor;
+  d.path_speed_scale = a.path_speed_scale;
   std::ostringstream reason;
   reason << avoidance::to_string(a.reason);
   if (a.closest) {

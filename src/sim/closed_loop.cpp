@@ -95,7 +95,8 @@ class Run {
         X_WC_(camera_settings_.pose()),
         camera_(camera_model_, camera_settings_.noise),
         pipeline_(scenario.perception),
-        poses_(scenario.robot.chain) {
+        poses_(scenario.robot.chain),
+        path_scale_(scenario.speed_scale) {
     scenario.scene.static_shapes(statics_W_);
     pipeline_.add_static_shapes(statics_W_);
     trackers_.resize(scenario.scene.obstacles().size());
@@ -312,7 +313,7 @@ class Run {
     switch (d.action) {
       case Action::kFollow:
         if (mode_ != Mode::kNominal) {
-          trajectory_ = trajectory_.retimed(ta, sc_.speed_scale);
+          trajectory_ = trajectory_.retimed(ta, path_scale_);
           mode_ = Mode::kNominal;
           factor_ = 1.0;
         }
@@ -322,7 +323,7 @@ class Run {
         if (mode_ == Mode::kScaled && f == factor_) return;
         if (mode_ == Mode::kNominal && f >= 1.0) return;
         if (f < 1.0 && (mode_ != Mode::kScaled || f < factor_)) ++report_.slowdowns;
-        trajectory_ = trajectory_.retimed(ta, sc_.speed_scale * f);
+        trajectory_ = trajectory_.retimed(ta, path_scale_ * f);
         mode_ = f >= 1.0 ? Mode::kNominal : Mode::kScaled;
         factor_ = f;
         return;
@@ -371,7 +372,11 @@ class Run {
         }
       }
       sdot = std::min(sdot, planning::TimeParameterization::max_start_speed(path, limits_, 0.0));
-      trajectory_ = planning::TimeParameterization(std::move(path), limits_, sc_.speed_scale, ta, {0.0, sdot});
+      // A policy may ask for another speed on its new path (a step aside as fast as the arm can); otherwise the
+      // scenario's. It holds for this path, until the next one.
+      const double scale = d.path_speed_scale > 0.0 ? std::min(1.0, d.path_speed_scale) : sc_.speed_scale;
+      trajectory_ = planning::TimeParameterization(std::move(path), limits_, scale, ta, {0.0, sdot});
+      path_scale_ = scale;
     } catch (const InputError&) {
       return false;
     }
@@ -429,6 +434,7 @@ class Run {
 
   Mode mode_{Mode::kNominal};
   double factor_{1.0};
+  double path_scale_{0.0};  // speed scale of the path being followed (the scenario's unless a decision set one)
   std::optional<Pending> pending_;
 
   std::vector<geometry::PlacedShape> statics_W_;

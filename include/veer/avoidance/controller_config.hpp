@@ -57,6 +57,9 @@ struct ControllerConfig {
   /// Step aside instead of holding a protective stop where an obstacle is coming or is already too close
   /// (`evade`; see Reason::kEvading). Off: the arm only stops there (the method as published).
   bool evade{true};
+  /// Speed of a step aside (`evade_speed`, (0, 1]): the fraction of the joint velocity limits it asks for
+  /// (Decision::path_speed_scale); the path after it returns to the task's speed once rejoined.
+  double evade_speed_scale{1.0};
   /// Confirm hull contacts against the octree's voxels with FCL (`use_octree`).
   bool use_octree{true};
   /// No usable frame for longer than this (`stale_timeout`, s, > 0): the data is stale and the arm stops.

@@ -75,8 +75,11 @@ struct Decision {
   /// kNewPath: the path to follow from now on (rad); its first waypoint is the configuration of the step, it
   /// rejoins the executed path at the local goal and ends at its goal.
   std::optional<planning::JointPath> path;
-  double speed_factor{0.0};            ///< kScaleSpeed: fraction of full speed, (0, 1); 1 for kFollow, 0 for kStop
-  std::optional<ClosestPair> closest;  ///< when obstacle data was usable and there was an obstacle
+  double speed_factor{0.0};  ///< kScaleSpeed: fraction of full speed, (0, 1); 1 for kFollow, 0 for kStop
+  /// kNewPath: > 0 asks the executor to follow the new path at this fraction of the joint velocity limits rather
+  /// than at the task's speed, until the next new path (steps aside use 1: as fast as the arm can).
+  double path_speed_scale{0.0};
+  std::optional<ClosestPair> closest;           ///< when obstacle data was usable and there was an obstacle
   std::optional<PredictedCollision> predicted;  ///< when a path check predicted a collision
   bool path_checked{false};                     ///< a path check of the path ahead ran this step
   bool replan_attempted{false};                 ///< a local re-plan ran this step

@@ -49,7 +49,10 @@ struct Decision {
   /// kPathStartTolerance (max-norm) of the current configuration, otherwise the simulator rejects the
   /// decision and stops the arm (fail safe; counted as a rejected decision in the report).
   std::optional<planning::JointPath> path;
-  double speed_factor{1.0};            ///< kScaleSpeed: fraction of the scenario's speed_scale, in [0, 1]
+  double speed_factor{1.0};  ///< kScaleSpeed: fraction of the path's speed scale, in [0, 1]
+  /// kNewPath: > 0 follows the new path at this fraction of the joint velocity limits (at most 1) instead of the
+  /// scenario's speed_scale, until the next new path (e.g. a step aside as fast as the arm can go).
+  double path_speed_scale{0.0};
   std::string reason;                  ///< short human-readable cause, e.g. "clear" or "forearm 0.07 m from obstacle 0"
   std::optional<ClosestPair> closest;  ///< the policy's perceived closest pair, when it measured one
   bool collision_predicted{false};     ///< a check of the path ahead found a collision
