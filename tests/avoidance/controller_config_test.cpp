@@ -35,7 +35,7 @@ TEST(ControllerConfig, ReadsEveryField) {
       "{safe_distance: 0.2, stop_distance: 0.05, check_distance: 0.5, obstacle_margin: 0.02, static_clearance: 0,"
       " local_goal_margin: 0.1, local_goal_resolution: 0.05, resume_distance: 0.08, min_speed_factor: 0.5,"
       " planner: BiTRRT, plan_budget: 0.05, plan_max_iterations: 500, shortcut_attempts: 10, seed: 42,"
-      " use_octree: false, evade: true, prediction_horizon: 0.3, min_tracked_speed: 0.2,"
+      " use_octree: false, evade: true, evade_speed: 0.6, prediction_horizon: 0.3, min_tracked_speed: 0.2,"
       " plan_region: 0.7, stale_timeout: 0.5, deadline: 0, max_path_checks: 100}",
       "x");
   EXPECT_EQ(c.safe_distance_m, 0.2);
@@ -54,6 +54,7 @@ TEST(ControllerConfig, ReadsEveryField) {
   EXPECT_EQ(c.seed, 42u);
   EXPECT_FALSE(c.use_octree);
   EXPECT_TRUE(c.evade);
+  EXPECT_EQ(c.evade_speed_scale, 0.6);
   EXPECT_EQ(c.prediction_horizon_s, 0.3);
   EXPECT_EQ(c.min_tracked_speed_mps, 0.2);
   EXPECT_EQ(c.plan_region_rad, 0.7);
@@ -88,6 +89,7 @@ TEST(ControllerConfig, BadBlocksNameTheFileAndTheField) {
   EXPECT_THAT(error_of("{plan_max_iterations: 1.5}"), HasSubstr("plan_max_iterations: must be an integer"));
   EXPECT_THAT(error_of("{seed: -1}"), HasSubstr("seed: must be in [0, 2^32)"));
   EXPECT_THAT(error_of("{use_octree: maybe}"), HasSubstr("use_octree: must be true or false"));
+  EXPECT_THAT(error_of("{evade_speed: 1.5}"), HasSubstr("evade_speed: must be in (0, 1]"));
   EXPECT_THAT(error_of("{stale_timeout: 0}"), HasSubstr("stale_timeout: must be > 0"));
   EXPECT_THAT(error_of("{max_path_checks: 0}"), HasSubstr("max_path_checks: must be in (0, 2^31)"));
   EXPECT_THAT(error_of("[1, 2]"), HasSubstr("cell.yaml: controller: must be a map"));
