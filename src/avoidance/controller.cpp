@@ -122,10 +122,12 @@ struct Controller::Impl {
 
 namespace {
 
-Decision stop(Decision d, Reason reason) {
+// Turns `d` into a protective stop for `reason` (in place: what it measured stays).
+Decision& stop(Decision& d, Reason reason) {
   d.action = Action::kStop;
   d.reason = reason;
   d.speed_factor = 0.0;
+  d.path_speed_scale = 0.0;
   d.path.reset();
   return d;
 }
@@ -136,26 +138,26 @@ Decision Controller::Impl::step(const ControllerInput& in) {
   const double t0 = clock();
   Decision d;
   const int dof = robot.chain.dof();
-  const auto finish = [&](Decision out) {
+  const auto finish = [&](Decision& out) -> Decision {
     out.times.total_s = elapsed_since(t0);
     if (config.deadline_s > 0.0 && out.times.total_s > config.deadline_s && out.action != Action::kStop) {
-      out = stop(std::move(out), Reason::kDeadlineOverrun);
+      stop(out, Reason::kDeadlineOverrun);
     }
-    return out;
+    return std::move(out);
   };
 
   const bool state_ok = static_cast<int>(in.q.size()) == dof && static_cast<int>(in.qdot.size()) == dof &&
                         std::all_of(in.q.begin(), in.q.end(), [](double v) { return std::isfinite(v); }) &&
                         std::all_of(in.qdot.begin(), in.qdot.end(), [](double v) { return std::isfinite(v); }) &&
                         std::isfinite(in.t_s) && in.path != nullptr && in.path->dimension() == dof;
-  if (!state_ok) return finish(stop(std::move(d), Reason::kInvalidState));
+  if (!state_ok) return finish(stop(d, Reason::kInvalidState));
   for (int j = 0; j < dof; ++j) q[j] = in.q[static_cast<std::size_t>(j)];
 
   if (in.obstacles == nullptr) {
     seen = nullptr;
     monitor.clear_obstacles();
     checker.set_obstacles(nullptr);
-    return finish(stop(std::move(d), Reason::kNoObstacleData));
+    return finish(stop(d, Reason::kNoObstacleData));
   }
   const perception::FrameStatus status = in.obstacles->status;
   const bool usable = status == perception::FrameStatus::kOk || status == perception::FrameStatus::kHullFallback;
@@ -175,8 +177,8 @@ Decision Controller::Impl::step(const ControllerInput& in) {
     }
     checker.set_obstacles(ahead);
   }
-  if (!usable) return finish(stop(std::move(d), Reason::kUnusableFrame));
-  if (!(in.t_s - seen->timestamp_s <= config.stale_timeout_s)) return finish(stop(std::move(d), Reason::kStaleData));
+  if (!usable) return finish(stop(d, Reason::kUnusableFrame));
+  if (!(in.t_s - seen->timestamp_s <= config.stale_timeout_s)) return finish(stop(d, Reason::kStaleData));
 
   // Stage 1: the closest distance, every step (the arm moves between frames).
   const double t_monitor = clock();
@@ -184,9 +186,9 @@ Decision Controller::Impl::step(const ControllerInput& in) {
   request.obstacle_margin_m = config.obstacle_margin_m;
   const collision::MonitorResult& m = monitor.measure(in.q, request);
   d.times.monitor_s = elapsed_since(t_monitor);
-  if (m.status == collision::MonitorStatus::kInvalidInput) return finish(stop(std::move(d), Reason::kInvalidState));
+  if (m.status == collision::MonitorStatus::kInvalidInput) return finish(stop(d, Reason::kInvalidState));
   if (m.status != collision::MonitorStatus::kOk && m.status != collision::MonitorStatus::kNoObstacles) {
-    return finish(stop(std::move(d), Reason::kUnusableFrame));
+    return finish(stop(d, Reason::kUnusableFrame));
   }
   const double distance = m.distance;
   if (m.status == collision::MonitorStatus::kOk) {
@@ -195,8 +197,8 @@ Decision Controller::Impl::step(const ControllerInput& in) {
 
   if (distance < config.stop_distance_m) stopped_close = true;
   if (stopped_close && distance < config.resume_distance_m) {
-    if (!evade(in, distance, d)) d = stop(std::move(d), Reason::kTooClose);
-    return finish(std::move(d));
+    if (!evade(in, distance, d)) stop(d, Reason::kTooClose);
+    return finish(d);
   }
   stopped_close = false;
 
@@ -207,14 +209,14 @@ Decision Controller::Impl::step(const ControllerInput& in) {
     d.reason = Reason::kClear;
     d.speed_factor = 1.0;
     rejoin(in, distance, d);
-    return finish(std::move(d));
+    return finish(d);
   }
   check_and_avoid(in, distance, d);
   if (d.action == Action::kFollow) rejoin(in, distance, d);
   if (d.action == Action::kStop && (d.reason == Reason::kLocalGoalBlocked || d.reason == Reason::kNoLocalPath)) {
     (void)evade(in, distance, d);
   }
-  return finish(std::move(d));
+  return finish(d);
 }
 
 // On a path this controller made (a local re-plan or a step aside), once the way is free: go straight to the
@@ -359,7 +361,7 @@ void Controller::Impl::check_and_avoid(const ControllerInput& in, double distanc
   try {
     here = std::isnan(in.path_s) ? path.closest_position(q) : path.position_at(in.path_s);
   } catch (const InputError&) {
-    d = stop(std::move(d), Reason::kInvalidState);
+    stop(d, Reason::kInvalidState);
     return;
   }
   // Stage 2: the rest of the path, at the safe distance, or at what the arm has now when it is closer.
@@ -390,11 +392,11 @@ void Controller::Impl::check_and_avoid(const ControllerInput& in, double distanc
     return;
   }
   if (hit.status == collision::PathStatus::kInvalidInput) {
-    d = stop(std::move(d), Reason::kInvalidState);
+    stop(d, Reason::kInvalidState);
     return;
   }
   if (hit.status == collision::PathStatus::kNoObstacleData) {
-    d = stop(std::move(d), Reason::kUnusableFrame);
+    stop(d, Reason::kUnusableFrame);
     return;
   }
   // A collision, or a check that could not prove the path: both are treated as a collision ahead.
@@ -430,11 +432,11 @@ void Controller::Impl::replan(const ControllerInput& in, const collision::PathCh
   }
   d.times.local_goal_s = elapsed_since(t_goal);
   if (goal.status != planning::LocalGoalStatus::kFound && goal.status != planning::LocalGoalStatus::kGoal) {
-    d = stop(std::move(d), Reason::kLocalGoalBlocked);
+    stop(d, Reason::kLocalGoalBlocked);
     return;
   }
   if (plan_failed && failed_path == in.path) {
-    d = stop(std::move(d), Reason::kNoLocalPath);
+    stop(d, Reason::kNoLocalPath);
     return;
   }
 
@@ -472,7 +474,7 @@ void Controller::Impl::replan(const ControllerInput& in, const collision::PathCh
   if (!spliced) {
     plan_failed = true;
     failed_path = in.path;
-    d = stop(std::move(d), Reason::kNoLocalPath);
+    stop(d, Reason::kNoLocalPath);
     return;
   }
   plan_failed = false;
@@ -494,7 +496,7 @@ Decision Controller::step(const ControllerInput& input) {
   } catch (const std::exception&) {
     // Nothing on the step's path is meant to throw; if something does, the arm stops.
     Decision d;
-    return stop(std::move(d), Reason::kInvalidState);
+    return stop(d, Reason::kInvalidState);
   }
 }
 
