@@ -77,8 +77,8 @@ void VoxelClustering::run_columns(std::span<const VoxelKey> voxels, int x0, int 
           const std::size_t c = static_cast<std::size_t>(centre + dx * row + dy);
           const int* p = column_voxels_.data() + column_start_[c];
           const int* end = column_voxels_.data() + column_start_[c + 1];
-          // Long columns (a surface along z) are searched, short ones scanned.
-          if (end - p > 8) p = std::lower_bound(p, end, k.z - 1, [&](int j, int z) { return voxels[j].z < z; });
+          // Columns longer than a few voxels (a surface along z) are bisected to z - 1.
+          if (end - p > 3) p = std::lower_bound(p, end, k.z - 1, [&](int j, int z) { return voxels[j].z < z; });
           for (; p < end; ++p) {
             const int j = *p;
             const int dz = voxels[j].z - k.z;

@@ -58,8 +58,12 @@ class ObstaclePipeline {
   /// with params().static_padding_m. Set-up code.
   void add_static_shapes(std::span<const geometry::PlacedShape> shapes_W);
   /// Learns the static scene from a frame of the empty cell: every voxel hit inside the crop box
-  /// (grown by params().static_dilation_voxels) is background from now on. Set-up code; throws
-  /// veer::InputError when the image does not match the camera.
+  /// (grown by params().static_dilation_voxels) is background from now on. Also tabulates, per
+  /// pixel of this camera at this pose, which depth values are inside the crop box and which run
+  /// of them is background, so that later frames from the same camera and pose (bit-identical
+  /// X_WC and depth scale) settle most pixels by a table look-up, with the same result as the full
+  /// path (about 0.3 s at 512 x 424). Set-up code; throws veer::InputError when the image does not
+  /// match the camera.
   void learn_static(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC);
   /// As above for a point cloud in sensor frame S at pose X_WS.
   void learn_static(const PointCloud& cloud, const Eigen::Isometry3d& X_WS);
