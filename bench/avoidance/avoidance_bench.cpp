@@ -177,7 +177,7 @@ struct ReplanTally {
     const auto n = static_cast<double>(attempts);
     state.counters["replans"] = n;
     state.counters["success_pct"] = n > 0 ? 100.0 * static_cast<double>(solved) / n : 0.0;
-    state.counters["within_20ms_pct"] = n > 0 ? 100.0 * static_cast<double>(within_budget) / n : 0.0;
+    state.counters["within_budget_pct"] = n > 0 ? 100.0 * static_cast<double>(within_budget) / n : 0.0;
     state.counters["replan_median_ms"] = ms.empty() ? 0.0 : ms[ms.size() / 2];
     state.counters["replan_p95_ms"] = ms.empty() ? 0.0 : ms[static_cast<std::size_t>(0.95 * (ms.size() - 1))];
     state.counters["paths_too_close"] = static_cast<double>(too_close);
@@ -222,7 +222,7 @@ const std::vector<VeerOutcome>& veer_outcomes() {
   return outcomes;
 }
 
-// Local goal + re-plan + splice, case after case of the suite (20 ms budget, the default).
+// Local goal + re-plan + splice, case after case of the suite (the default budget).
 void BM_Replan(benchmark::State& state) {
   const ControllerConfig config = replan_config();
   const auto& outcomes = veer_outcomes();

@@ -99,6 +99,7 @@ class Run {
         path_scale_(scenario.speed_scale) {
     scenario.scene.static_shapes(statics_W_);
     pipeline_.add_static_shapes(statics_W_);
+    learn_empty_cell();
     trackers_.resize(scenario.scene.obstacles().size());
     represented_tolerance_ = 2.0 * scenario.perception.resolution_m;
 
@@ -154,6 +155,17 @@ class Run {
     bool frame{false};
     std::vector<char> represented;  // per true obstacle, in the set the decision saw
   };
+
+  // As an installation does before the robot moves: a frame of the empty cell (the static scene only,
+  // exact depth) teaches the pipeline its background, so that most pixels of later frames are settled
+  // by a per-pixel look-up. The known shapes stay as a second, padded filter for noisy returns.
+  void learn_empty_cell() {
+    if (statics_W_.empty()) return;
+    DepthCameraSim exact(camera_model_, DepthNoise::none());
+    perception::DepthImage empty;
+    exact.render(statics_W_, X_WC_, sc_.seed, empty);
+    pipeline_.learn_static(empty, camera_model_, X_WC_);
+  }
 
   static ScenarioCamera camera_settings(const Scenario& scenario, const RunOptions& options) {
     ScenarioCamera c = scenario.camera;

@@ -46,7 +46,7 @@ struct ControllerConfig {
   /// short and quick to find, instead of wandering through the whole joint space.
   double plan_region_rad{0.5};
   /// Wall-clock budget of one local re-plan (`plan_budget`, s, > 0).
-  double plan_budget_s{0.020};
+  double plan_budget_s{0.010};
   /// Cap on planner iterations (`plan_max_iterations`, >= 0, 0 = none): makes re-plans independent of the
   /// machine's speed when it binds before the budget.
   std::int64_t plan_max_iterations{0};
