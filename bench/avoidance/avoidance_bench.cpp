@@ -22,6 +22,7 @@
 #include "veer/robot/motion_bound.hpp"
 #include "veer/sim/default_scenario.hpp"
 #include "veer/sim/depth_camera_sim.hpp"
+#include "veer/sim/empty_cell.hpp"
 
 namespace {
 
@@ -333,7 +334,8 @@ void BM_StepNearPathFree(benchmark::State& state) {
 }
 
 // Depth image to decision on the default demo's workcell at time t with the arm at a fraction of its path:
-// the pipeline (Kinect V2 frame, 2 cm voxels as in the demo) then the controller step.
+// the pipeline (Kinect V2 frame, 2 cm voxels as in the demo, the empty cell learned as in the simulator) then the
+// controller step.
 void BM_StepWithPerception(benchmark::State& state, double t, double path_fraction) {
   const veer::sim::Scenario sc = veer::io::parse_scenario(veer::sim::default_scenario_yaml(),
                                                           std::string(veer::sim::default_scenario_source()), ".");
@@ -354,6 +356,7 @@ void BM_StepWithPerception(benchmark::State& state, double t, double path_fracti
   (void)sim.render(world, sc.camera.pose(), 1, image);
   veer::perception::ObstaclePipeline pipeline(sc.perception);
   pipeline.add_static_shapes(statics);
+  veer::sim::learn_empty_cell(pipeline, statics, camera, sc.camera.pose());
   ObstacleSet set;
   ControllerConfig config;
   config.safe_distance_m = sc.safe_distance;
@@ -371,6 +374,8 @@ void BM_StepWithPerception(benchmark::State& state, double t, double path_fracti
   state.counters["distance_m"] = d.closest ? d.closest->distance : -1.0;
   state.counters["path_checked"] = d.path_checked ? 1.0 : 0.0;
   state.counters["replanned"] = d.replan_attempted ? 1.0 : 0.0;
+  state.counters["new_path"] = d.action == veer::avoidance::Action::kNewPath ? 1.0 : 0.0;
+  state.counters["replan_ms"] = 1e3 * d.times.replan_s;
 }
 
 }  // namespace

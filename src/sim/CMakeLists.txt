@@ -9,6 +9,7 @@ configure_file(default_scenario.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scena
 veer_add_layer(sim
   SOURCES
     depth_camera_sim.cpp
+    empty_cell.cpp
     motion.cpp
     ray_cast.cpp
     scene.cpp

@@ -15,6 +15,7 @@
 #include "veer/robot/collision_model.hpp"
 #include "veer/robot/forward_kinematics.hpp"
 #include "veer/sim/depth_camera_sim.hpp"
+#include "veer/sim/empty_cell.hpp"
 #include "veer/sim/ground_truth.hpp"
 
 namespace veer::sim {
@@ -99,7 +100,7 @@ class Run {
         path_scale_(scenario.speed_scale) {
     scenario.scene.static_shapes(statics_W_);
     pipeline_.add_static_shapes(statics_W_);
-    learn_empty_cell();
+    learn_empty_cell(pipeline_, statics_W_, camera_model_, X_WC_);
     trackers_.resize(scenario.scene.obstacles().size());
     represented_tolerance_ = 2.0 * scenario.perception.resolution_m;
 
@@ -155,17 +156,6 @@ class Run {
     bool frame{false};
     std::vector<char> represented;  // per true obstacle, in the set the decision saw
   };
-
-  // As an installation does before the robot moves: a frame of the empty cell (the static scene only,
-  // exact depth) teaches the pipeline its background, so that most pixels of later frames are settled
-  // by a per-pixel look-up. The known shapes stay as a second, padded filter for noisy returns.
-  void learn_empty_cell() {
-    if (statics_W_.empty()) return;
-    DepthCameraSim exact(camera_model_, DepthNoise::none());
-    perception::DepthImage empty;
-    exact.render(statics_W_, X_WC_, sc_.seed, empty);
-    pipeline_.learn_static(empty, camera_model_, X_WC_);
-  }
 
   static ScenarioCamera camera_settings(const Scenario& scenario, const RunOptions& options) {
     ScenarioCamera c = scenario.camera;

@@ -11,8 +11,8 @@ veer_add_test(sim_no_allocation_test
   SOURCES no_allocation_test.cpp
   DEPS veer::sim)
 
-# Scenario files, ground truth, the closed loop and the scenario suite.
+# Scenario files, ground truth, the learned empty cell, the closed loop and the scenario suite.
 veer_add_test(sim_closed_loop_test
   SOURCES scenario_file_test.cpp ground_truth_test.cpp closed_loop_test.cpp scenario_suite_test.cpp
-          avoidance_policy_test.cpp
+          avoidance_policy_test.cpp empty_cell_test.cpp
   DEPS veer::io veer::sim)
