@@ -7,48 +7,15 @@
 #include <limits>
 #include <map>
 
+#include "common/yaml_fields.hpp"
 #include "veer/error.hpp"
 #include "veer/planning/local_planner.hpp"
 
 namespace veer::avoidance {
 namespace {
 
-[[noreturn]] void fail(const std::string& where, const std::string& field, const std::string& problem) {
-  throw InputError(where + ": " + field + ": " + problem);
-}
-
-double number(const YAML::Node& node, const std::string& where, const std::string& field) {
-  if (!node.IsScalar()) fail(where, field, "must be a number");
-  double v = 0.0;
-  try {
-    v = node.as<double>();
-  } catch (const YAML::Exception&) {
-    fail(where, field, "must be a number, got '" + node.Scalar() + "'");
-  }
-  if (!std::isfinite(v)) fail(where, field, "must be finite");
-  return v;
-}
-
-std::int64_t integer(const YAML::Node& node, const std::string& where, const std::string& field) {
-  if (!node.IsScalar()) fail(where, field, "must be an integer");
-  try {
-    return node.as<std::int64_t>();
-  } catch (const YAML::Exception&) {
-    fail(where, field, "must be an integer, got '" + node.Scalar() + "'");
-  }
-}
-
-bool boolean(const YAML::Node& node, const std::string& where, const std::string& field) {
-  if (!node.IsScalar()) fail(where, field, "must be true or false");
-  try {
-    return node.as<bool>();
-  } catch (const YAML::Exception&) {
-    fail(where, field, "must be true or false, got '" + node.Scalar() + "'");
-  }
-}
-
 void check(bool ok, const std::string& where, const std::string& field, const std::string& problem) {
-  if (!ok) fail(where, field, problem);
+  if (!ok) throw InputError(where + ": " + field + ": " + problem);
 }
 
 }  // namespace
@@ -101,9 +68,10 @@ ControllerConfig parse_controller_config(const std::string& yaml_text, const std
   }
   if (!root.IsMap()) throw InputError(where + ": must be a map of controller settings");
 
+  const detail::YamlFields f(where);
   using Setter = std::function<void(const YAML::Node&, const std::string&)>;
   const auto real = [&](double& field) {
-    return Setter([&field, &where](const YAML::Node& n, const std::string& name) { field = number(n, where, name); });
+    return Setter([&field, &f](const YAML::Node& n, const std::string& name) { field = f.number(n, name); });
   };
   const std::map<std::string, Setter> setters = {
       {"safe_distance", real(c.safe_distance_m)},
@@ -124,36 +92,36 @@ ControllerConfig parse_controller_config(const std::string& yaml_text, const std
       {"deadline", real(c.deadline_s)},
       {"planner",
        [&](const YAML::Node& n, const std::string& name) {
-         if (!n.IsScalar()) fail(where, name, "must be a planner name");
+         if (!n.IsScalar()) f.fail(name, "must be a planner name");
          c.planner = n.Scalar();
        }},
       {"plan_max_iterations",
-       [&](const YAML::Node& n, const std::string& name) { c.plan_max_iterations = integer(n, where, name); }},
+       [&](const YAML::Node& n, const std::string& name) { c.plan_max_iterations = f.integer(n, name); }},
       {"shortcut_attempts",
        [&](const YAML::Node& n, const std::string& name) {
-         const std::int64_t v = integer(n, where, name);
+         const std::int64_t v = f.integer(n, name);
          check(v >= 0 && v <= std::numeric_limits<int>::max(), where, name, "must be in [0, 2^31)");
          c.shortcut_attempts = static_cast<int>(v);
        }},
       {"max_path_checks",
        [&](const YAML::Node& n, const std::string& name) {
-         const std::int64_t v = integer(n, where, name);
+         const std::int64_t v = f.integer(n, name);
          check(v > 0 && v <= std::numeric_limits<int>::max(), where, name, "must be in (0, 2^31)");
          c.max_path_checks = static_cast<int>(v);
        }},
       {"seed",
        [&](const YAML::Node& n, const std::string& name) {
-         const std::int64_t v = integer(n, where, name);
+         const std::int64_t v = f.integer(n, name);
          check(v >= 0 && v <= std::numeric_limits<std::uint32_t>::max(), where, name, "must be in [0, 2^32)");
          c.seed = static_cast<std::uint32_t>(v);
        }},
-      {"evade", [&](const YAML::Node& n, const std::string& name) { c.evade = boolean(n, where, name); }},
-      {"use_octree", [&](const YAML::Node& n, const std::string& name) { c.use_octree = boolean(n, where, name); }},
+      {"evade", [&](const YAML::Node& n, const std::string& name) { c.evade = f.boolean(n, name); }},
+      {"use_octree", [&](const YAML::Node& n, const std::string& name) { c.use_octree = f.boolean(n, name); }},
   };
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     const auto it = setters.find(key);
-    if (it == setters.end()) fail(where, key, "unknown field");
+    if (it == setters.end()) f.fail(key, "unknown field");
     it->second(kv.second, key);
   }
   c.validate(where);

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/yaml_fields.hpp"
 #include "veer/avoidance/global_path.hpp"
 #include "veer/error.hpp"
 #include "veer/robot/baxter.hpp"
@@ -18,17 +19,17 @@ namespace veer::io {
 namespace {
 
 // Reads one scenario document, naming `where` and the field in every error.
-class Parser {
+class Parser : private detail::YamlFields {
  public:
   Parser(std::string where, std::filesystem::path base_dir)
-      : where_(std::move(where)), base_dir_(std::move(base_dir)) {}
+      : YamlFields(std::move(where)), base_dir_(std::move(base_dir)) {}
 
   sim::Scenario parse(std::string_view yaml) {
     YAML::Node root;
     try {
       root = YAML::Load(std::string(yaml));
     } catch (const YAML::ParserException& e) {
-      throw InputError(where_ + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+      throw InputError(where() + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                        ": YAML syntax error: " + e.msg);
     }
     if (!root.IsMap()) fail("top level", "must be a map of fields (name, robot, start, ...)");
@@ -45,7 +46,7 @@ class Parser {
     sim::Scenario s(model);
     s.name = name;
     s.robot_source = source;
-    s.source = where_;
+    s.source = where();
     if (root["description"]) s.description = string(root["description"], "description");
 
     s.waypoints.push_back(joints(required(root, "start"), "start", s.robot));
@@ -129,7 +130,7 @@ class Parser {
       YAML::Emitter out;
       out << c;
       s.controller_yaml = out.c_str();
-      s.controller_where = where_ + ": controller";
+      s.controller_where = where() + ": controller";
     }
     if (const YAML::Node e = root["expect"]) {
       only_keys(e, "expect", {"feasible", "baseline_collides"});
@@ -174,52 +175,6 @@ class Parser {
     s.waypoints = r.path->waypoints();
   }
 
-  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
-    throw InputError(where_ + ": " + field + ": " + problem);
-  }
-
-  static std::string text(double x) {
-    std::ostringstream s;
-    s << x;
-    return s.str();
-  }
-
-  static std::string join(const std::string& parent, const std::string& key) {
-    return parent.empty() ? key : parent + "." + key;
-  }
-
-  void only_keys(const YAML::Node& node, const std::string& field, const std::set<std::string>& allowed) const {
-    if (!node.IsMap()) fail(field.empty() ? "top level" : field, "must be a map");
-    for (const auto& kv : node) {
-      const std::string key = kv.first.Scalar();
-      if (!allowed.contains(key)) fail(join(field, key), "unknown field");
-    }
-  }
-
-  YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& parent = "") const {
-    const YAML::Node n = map[key];
-    if (!n || n.IsNull()) fail(join(parent, key), "missing");
-    return n;
-  }
-
-  double number(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(field, "must be a number");
-    double v = 0.0;
-    try {
-      v = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(field, "must be a number, got '" + node.Scalar() + "'");
-    }
-    if (!std::isfinite(v)) fail(field, "must be finite, got '" + node.Scalar() + "'");
-    return v;
-  }
-
-  double positive(const YAML::Node& node, const std::string& field) const {
-    const double v = number(node, field);
-    if (!(v > 0.0)) fail(field, "must be positive, got " + text(v));
-    return v;
-  }
-
   std::uint64_t unsigned_integer(const YAML::Node& node, const std::string& field) const {
     if (!node.IsScalar()) fail(field, "must be a non-negative integer");
     const std::string& s = node.Scalar();
@@ -235,32 +190,6 @@ class Parser {
       fail(field, "must be an integer in [1, " + std::to_string(max) + "]");
     return static_cast<int>(v);
   }
-
-  bool boolean(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(field, "must be true or false");
-    try {
-      return node.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(field, "must be true or false, got '" + node.Scalar() + "'");
-    }
-  }
-
-  std::string string(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(field, "must be a string");
-    return node.Scalar();
-  }
-
-  Eigen::VectorXd vector(const YAML::Node& node, const std::string& field, int size) const {
-    if (!node.IsSequence()) fail(field, "must be a list of " + std::to_string(size) + " numbers");
-    if (static_cast<int>(node.size()) != size) {
-      fail(field, std::to_string(node.size()) + " values, need " + std::to_string(size));
-    }
-    Eigen::VectorXd v(size);
-    for (int i = 0; i < size; ++i) v[i] = number(node[i], field + "[" + std::to_string(i) + "]");
-    return v;
-  }
-
-  Eigen::Vector3d vector3(const YAML::Node& node, const std::string& field) const { return vector(node, field, 3); }
 
   // A joint vector of the robot's size, each value within its joint's limits.
   Eigen::VectorXd joints(const YAML::Node& node, const std::string& field, const robot::RobotModel& model) const {
@@ -327,7 +256,7 @@ class Parser {
       fail("camera.look_at", std::string("no usable camera pose: ") + e.what());
     }
     const perception::CameraModel model = c.model();
-    c.noise.validate(where_ + ": camera.noise", model.min_depth, model.max_depth);
+    c.noise.validate(where() + ": camera.noise", model.min_depth, model.max_depth);
     return c;
   }
 
@@ -378,7 +307,7 @@ class Parser {
       only_keys(c, f, {"radius", "a", "b"});
       const double r = positive(required(c, "radius", f), f + ".radius");
       placed = sim::capsule_between(vector3(required(c, "a", f), f + ".a"), vector3(required(c, "b", f), f + ".b"), r,
-                                    where_ + ": " + f);
+                                    where() + ": " + f);
     } else if (const YAML::Node y = entry["cylinder"]) {
       const std::string f = field + ".cylinder";
       only_keys(y, f, {"radius", "a", "b"});
@@ -400,7 +329,7 @@ class Parser {
       Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
       X.translation() = vector3(required(b, "position", f), f + ".position");
       if (b["rotation"]) X.linear() = rotation(b["rotation"], f + ".rotation").toRotationMatrix();
-      placed = sim::box_at(size, X, where_ + ": " + f);
+      placed = sim::box_at(size, X, where() + ": " + f);
     }
     return placed;
   }
@@ -417,7 +346,7 @@ class Parser {
     for (std::size_t i = 1; i < keys.size(); ++i) {
       if (!(keys[i].t > keys[i - 1].t)) fail(field + "[" + std::to_string(i) + "].t", "times must strictly increase");
     }
-    return sim::Motion(std::move(keys), where_ + ": " + field);
+    return sim::Motion(std::move(keys), where() + ": " + field);
   }
 
   sim::ProcessingDelay delay(const YAML::Node& node) const {
@@ -465,7 +394,6 @@ class Parser {
     return p;
   }
 
-  std::string where_;
   std::filesystem::path base_dir_;
 };
 

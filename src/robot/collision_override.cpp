@@ -7,55 +7,12 @@
 #include <set>
 #include <sstream>
 
+#include "common/yaml_fields.hpp"
 #include "veer/error.hpp"
 
 namespace veer::robot {
 
 namespace {
-
-[[noreturn]] void fail(const std::string& where, const std::string& field, const std::string& problem) {
-  throw InputError(where + ": " + field + ": " + problem);
-}
-
-void only_keys(const YAML::Node& node, const std::set<std::string>& allowed, const std::string& where,
-               const std::string& field) {
-  if (!node.IsMap()) fail(where, field.empty() ? "top level" : field, "must be a map");
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    if (!allowed.contains(key)) fail(where, field.empty() ? key : field + "." + key, "unknown field");
-  }
-}
-
-double number(const YAML::Node& node, const std::string& where, const std::string& field) {
-  if (!node.IsScalar()) fail(where, field, "must be a number");
-  double v = 0.0;
-  try {
-    v = node.as<double>();
-  } catch (const YAML::Exception&) {
-    fail(where, field, "must be a number, got '" + node.Scalar() + "'");
-  }
-  if (!std::isfinite(v)) fail(where, field, "must be finite");
-  return v;
-}
-
-double positive(const YAML::Node& node, const std::string& where, const std::string& field) {
-  const double v = number(node, where, field);
-  if (!(v > 0.0)) fail(where, field, "must be positive");
-  return v;
-}
-
-double padding_of(const YAML::Node& node, const std::string& where, const std::string& field) {
-  const double v = number(node, where, field);
-  if (v < 0.0) fail(where, field, "must be >= 0");
-  return v;
-}
-
-Eigen::Vector3d vector3(const YAML::Node& node, const std::string& where, const std::string& field) {
-  if (!node.IsSequence() || node.size() != 3) fail(where, field, "must be a list of 3 numbers");
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) v[i] = number(node[i], where, field + "[" + std::to_string(i) + "]");
-  return v;
-}
 
 Eigen::Matrix3d rpy_rotation(const Eigen::Vector3d& rpy) {
   return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
@@ -63,10 +20,10 @@ Eigen::Matrix3d rpy_rotation(const Eigen::Vector3d& rpy) {
       .toRotationMatrix();
 }
 
-LinkShape parse_shape(const YAML::Node& node, int link, double padding, const std::string& where,
+LinkShape parse_shape(const YAML::Node& node, int link, double padding, const detail::YamlFields& f,
                       const std::string& field) {
-  only_keys(node, {"type", "radius", "length", "size", "xyz", "rpy", "from", "to"}, where, field);
-  if (!node["type"]) fail(where, field + ".type", "missing");
+  f.only_keys(node, field, {"type", "radius", "length", "size", "xyz", "rpy", "from", "to"});
+  if (!node["type"]) f.fail(field + ".type", "missing");
   const std::string type = node["type"].as<std::string>();
   LinkShape s;
   s.link = link;
@@ -74,16 +31,16 @@ LinkShape parse_shape(const YAML::Node& node, int link, double padding, const st
   s.source = ShapeSource::kOverride;
   const bool segment = node["from"] || node["to"];
   if (segment) {
-    if (type != "cylinder" && type != "capsule") fail(where, field, "'from'/'to' only apply to cylinders and capsules");
-    if (!node["from"] || !node["to"]) fail(where, field, "needs both 'from' and 'to'");
-    if (node["length"] || node["xyz"] || node["rpy"]) fail(where, field, "'from'/'to' replace 'length', 'xyz', 'rpy'");
-    const Eigen::Vector3d a = vector3(node["from"], where, field + ".from");
-    const Eigen::Vector3d b = vector3(node["to"], where, field + ".to");
+    if (type != "cylinder" && type != "capsule") f.fail(field, "'from'/'to' only apply to cylinders and capsules");
+    if (!node["from"] || !node["to"]) f.fail(field, "needs both 'from' and 'to'");
+    if (node["length"] || node["xyz"] || node["rpy"]) f.fail(field, "'from'/'to' replace 'length', 'xyz', 'rpy'");
+    const Eigen::Vector3d a = f.vector3(node["from"], field + ".from");
+    const Eigen::Vector3d b = f.vector3(node["to"], field + ".to");
     const double length = (b - a).norm();
-    if (!(length > 1e-9)) fail(where, field, "'from' and 'to' coincide");
+    if (!(length > 1e-9)) f.fail(field, "'from' and 'to' coincide");
     s.X_LS.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), b - a).toRotationMatrix();
     s.X_LS.translation() = 0.5 * (a + b);
-    const double radius = positive(node["radius"], where, field + ".radius");
+    const double radius = f.positive(node["radius"], field + ".radius");
     if (type == "cylinder") {
       s.shape = geometry::Cylinder{radius, length};
     } else {
@@ -91,39 +48,37 @@ LinkShape parse_shape(const YAML::Node& node, int link, double padding, const st
     }
     return s;
   }
-  if (node["xyz"]) s.X_LS.translation() = vector3(node["xyz"], where, field + ".xyz");
-  if (node["rpy"]) s.X_LS.linear() = rpy_rotation(vector3(node["rpy"], where, field + ".rpy"));
+  if (node["xyz"]) s.X_LS.translation() = f.vector3(node["xyz"], field + ".xyz");
+  if (node["rpy"]) s.X_LS.linear() = rpy_rotation(f.vector3(node["rpy"], field + ".rpy"));
   auto require = [&](const char* key) {
-    if (!node[key]) fail(where, field + "." + key, "missing for a " + type);
+    if (!node[key]) f.fail(field + "." + key, "missing for a " + type);
     return node[key];
   };
   auto forbid = [&](std::initializer_list<const char*> keys) {
     for (const char* key : keys) {
-      if (node[key]) fail(where, field + "." + key, "does not apply to a " + type);
+      if (node[key]) f.fail(field + "." + key, "does not apply to a " + type);
     }
   };
   if (type == "sphere") {
     forbid({"length", "size"});
-    s.shape = geometry::Sphere{positive(require("radius"), where, field + ".radius")};
+    s.shape = geometry::Sphere{f.positive(require("radius"), field + ".radius")};
   } else if (type == "capsule") {
     forbid({"size"});
-    const double radius = positive(require("radius"), where, field + ".radius");
-    const double length = number(require("length"), where, field + ".length");
-    if (length < 0.0) fail(where, field + ".length", "must be >= 0");
-    s.shape = geometry::Capsule{radius, length};
+    const double radius = f.positive(require("radius"), field + ".radius");
+    s.shape = geometry::Capsule{radius, f.non_negative(require("length"), field + ".length")};
   } else if (type == "cylinder") {
     forbid({"size"});
-    s.shape = geometry::Cylinder{positive(require("radius"), where, field + ".radius"),
-                                 positive(require("length"), where, field + ".length")};
+    s.shape = geometry::Cylinder{f.positive(require("radius"), field + ".radius"),
+                                 f.positive(require("length"), field + ".length")};
   } else if (type == "box") {
     forbid({"radius", "length"});
-    const Eigen::Vector3d size = vector3(require("size"), where, field + ".size");
+    const Eigen::Vector3d size = f.vector3(require("size"), field + ".size");
     for (int i = 0; i < 3; ++i) {
-      if (!(size[i] > 0.0)) fail(where, field + ".size", "must be positive");
+      if (!(size[i] > 0.0)) f.fail(field + ".size", "must be positive");
     }
     s.shape = geometry::Box::from_size(size);
   } else {
-    fail(where, field + ".type", "unknown shape type '" + type + "' (sphere, capsule, cylinder, box)");
+    f.fail(field + ".type", "unknown shape type '" + type + "' (sphere, capsule, cylinder, box)");
   }
   return s;
 }
@@ -140,38 +95,39 @@ CollisionModel apply_collision_override_text(const KinematicChain& chain, const 
   }
   if (root.IsNull()) return model;
   CollisionModel out = model;
+  const detail::YamlFields f(where);
   try {
-    only_keys(root, {"padding", "links"}, where, "");
+    f.only_keys(root, "", {"padding", "links"});
     if (root["padding"]) {
-      const double padding = padding_of(root["padding"], where, "padding");
+      const double padding = f.non_negative(root["padding"], "padding");
       for (auto& s : out.shapes) s.padding = padding;
     }
     if (const YAML::Node links = root["links"]) {
-      if (!links.IsMap()) fail(where, "links", "must be a map of link names");
+      if (!links.IsMap()) f.fail("links", "must be a map of link names");
       for (const auto& kv : links) {
         const std::string name = kv.first.as<std::string>();
         const std::string field = "links." + name;
         const int link = chain.link_index(name);
-        if (link < 0) fail(where, field, "no link '" + name + "' in chain '" + chain.name() + "'");
+        if (link < 0) f.fail(field, "no link '" + name + "' in chain '" + chain.name() + "'");
         if (chain.dofs_moving_link(link) == 0) {
-          fail(where, field, "link is fixed to the base (static scene), it carries no shapes");
+          f.fail(field, "link is fixed to the base (static scene), it carries no shapes");
         }
         const YAML::Node entry = kv.second;
-        only_keys(entry, {"padding", "shapes"}, where, field);
-        double padding = root["padding"] ? padding_of(root["padding"], where, "padding") : 0.0;
+        f.only_keys(entry, field, {"padding", "shapes"});
+        double padding = root["padding"] ? f.non_negative(root["padding"], "padding") : 0.0;
         for (const auto& s : out.shapes) {
           if (s.link == link) {
             padding = s.padding;
             break;
           }
         }
-        if (entry["padding"]) padding = padding_of(entry["padding"], where, field + ".padding");
+        if (entry["padding"]) padding = f.non_negative(entry["padding"], field + ".padding");
         if (const YAML::Node shapes = entry["shapes"]) {
-          if (!shapes.IsSequence()) fail(where, field + ".shapes", "must be a list");
+          if (!shapes.IsSequence()) f.fail(field + ".shapes", "must be a list");
           // The new shapes take the place of the old ones, keeping the model in link order.
           std::vector<LinkShape> added;
           for (std::size_t i = 0; i < shapes.size(); ++i) {
-            added.push_back(parse_shape(shapes[i], link, padding, where, field + ".shapes[" + std::to_string(i) + "]"));
+            added.push_back(parse_shape(shapes[i], link, padding, f, field + ".shapes[" + std::to_string(i) + "]"));
           }
           std::vector<LinkShape> merged;
           bool placed = false;

@@ -87,7 +87,7 @@ TEST(CollisionOverride, BadFilesGiveErrorsNamingTheField) {
   EXPECT_THAT(error_of("links: {left_hand: {shapes: [{type: cone, radius: 1}]}}"),
               HasSubstr("links.left_hand.shapes[0].type: unknown shape type 'cone'"));
   EXPECT_THAT(error_of("links: {left_hand: {shapes: [{type: box, size: [1, 2]}]}}"),
-              HasSubstr("links.left_hand.shapes[0].size: must be a list of 3 numbers"));
+              HasSubstr("links.left_hand.shapes[0].size: 2 values, need 3"));
   EXPECT_THAT(error_of("links: {left_hand: {shapes: [{type: cylinder, radius: 0.1}]}}"),
               HasSubstr("links.left_hand.shapes[0].length: missing for a cylinder"));
   EXPECT_THAT(error_of("links: {left_hand: {shapes: [{type: sphere, radius: 0.1, size: [1, 1, 1]}]}}"),
