@@ -3,6 +3,7 @@ find_package(yaml-cpp REQUIRED)
 veer_add_layer(avoidance
   SOURCES
     controller_config.cpp
+    joint_bounds.cpp
     static_obstacles.cpp
     obstacle_checker.cpp
     obstacle_motion.cpp

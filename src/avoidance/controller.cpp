@@ -5,8 +5,10 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <utility>
 
+#include "veer/avoidance/joint_bounds.hpp"
 #include "veer/avoidance/obstacle_checker.hpp"
 #include "veer/avoidance/obstacle_motion.hpp"
 #include "veer/avoidance/static_obstacles.hpp"
@@ -29,19 +31,9 @@ constexpr double kClearanceSlack = 0.005;
 constexpr double kCheckHysteresis = 0.01;
 // A step aside that cannot reach the safe distance must at least gain this much clearance (m).
 constexpr double kEvasionGain = 0.03;
-
-planning::JointBounds joint_bounds(const robot::KinematicChain& chain) {
-  planning::JointBounds b{Eigen::VectorXd(chain.dof()), Eigen::VectorXd(chain.dof())};
-  for (int j = 0; j < chain.dof(); ++j) {
-    b.lower[j] = chain.lower_limits()[j];
-    b.upper[j] = chain.upper_limits()[j];
-    if (!std::isfinite(b.lower[j]) || !std::isfinite(b.upper[j]) || !(b.lower[j] < b.upper[j])) {
-      throw InputError("avoidance controller: joint " + chain.dof_names()[j] +
-                       " needs finite, increasing position limits for re-planning");
-    }
-  }
-  return b;
-}
+// A motion that starts (or ends) closer to the static scene than static_clearance must keep only this much
+// (m) less than its ends have, so that an arm already near a table can still move away from it.
+constexpr double kStaticSlack = 1e-3;
 
 planning::PlannerOptions planner_options(const ControllerConfig& c) {
   planning::PlannerOptions o;
@@ -81,7 +73,7 @@ struct Controller::Impl {
         monitor(robot.chain, robot.collision),
         paths(robot.chain, robot.collision),
         checker(robot.chain, robot.collision, static_obstacle_set(statics)),
-        limits(joint_bounds(robot.chain)),
+        limits(joint_bounds(robot.chain, "avoidance controller")),
         arc_per_metre(metres_to_arc_length(paths.motion_bound())),
         q(robot.chain.dof()) {
     if (!clock) throw InputError("avoidance controller: no clock given");
@@ -96,6 +88,13 @@ struct Controller::Impl {
   [[nodiscard]] bool on_issued_path(const planning::JointPath& path) const;
   void issue(Decision& d, std::vector<Eigen::VectorXd> waypoints, Reason reason);
   [[nodiscard]] double elapsed_since(double t0) const { return clock() - t0; }
+  // The arm's position on the path being executed (by arc length when given, else the closest point);
+  // none when the path cannot place it.
+  [[nodiscard]] std::optional<planning::PathPosition> arm_position(const ControllerInput& in) const;
+  // Clearance from the static scene that motions must keep when the nearest of their ends has `nearest_end`.
+  [[nodiscard]] double static_requirement(double nearest_end) const {
+    return std::max(0.0, std::min(config.static_clearance_m, nearest_end - kStaticSlack));
+  }
 
   robot::RobotModel robot;
   ControllerConfig config;
@@ -225,12 +224,13 @@ Decision Controller::Impl::step(const ControllerInput& in) {
 void Controller::Impl::rejoin(const ControllerInput& in, double distance, Decision& d) {
   const planning::JointPath& path = *in.path;
   if (!in.new_frame || std::isnan(in.path_s) || !on_issued_path(path)) return;
-  const int next = path.position_at(in.path_s).segment + 1;  // the waypoint the arm is heading to
+  const std::optional<planning::PathPosition> here = arm_position(in);
+  if (!here) return;
+  const int next = here->segment + 1;  // the waypoint the arm is heading to
   if (path.waypoint_count() - next < 2) return;
   const double t_rejoin = clock();
   checker.set_requirements(std::clamp(distance - kClearanceSlack, config.stop_distance_m, config.safe_distance_m),
-                           config.obstacle_margin_m,
-                           std::max(0.0, std::min(config.static_clearance_m, checker.static_clearance(q) - 1e-3)));
+                           config.obstacle_margin_m, static_requirement(checker.static_clearance(q)));
   checker.set_use_octree(config.use_octree && ahead == seen);
   int target = -1;
   for (int k = path.waypoint_count() - 1; k > next && k >= path.waypoint_count() - 3; --k) {
@@ -295,12 +295,9 @@ bool Controller::Impl::evade(const ControllerInput& in, double distance, Decisio
   const double threat = checker.dynamic_clearance(q);
   if (!(threat < config.safe_distance_m)) return false;
   const planning::JointPath& path = *in.path;
-  planning::PathPosition here;
-  try {
-    here = std::isnan(in.path_s) ? path.closest_position(q) : path.position_at(in.path_s);
-  } catch (const InputError&) {
-    return false;
-  }
+  const std::optional<planning::PathPosition> position = arm_position(in);
+  if (!position) return false;
+  const planning::PathPosition here = *position;
   const double t_evade = clock();
   const double s_here = path.arc_length(here);
   std::vector<Eigen::VectorXd> candidates;
@@ -327,10 +324,9 @@ bool Controller::Impl::evade(const ControllerInput& in, double distance, Decisio
   }
   std::sort(ranked.begin(), ranked.end());
   // The motion itself is checked against the obstacles where they are now.
-  const double static_here = checker.static_clearance(q);
   checker.set_obstacles(seen);
   checker.set_requirements(distance - kClearanceSlack, config.obstacle_margin_m,
-                           std::max(0.0, std::min(config.static_clearance_m, static_here - 1e-3)));
+                           static_requirement(checker.static_clearance(q)));
   checker.set_use_octree(config.use_octree);
   int chosen = -1;
   double chosen_clearance = 0.0;
@@ -355,15 +351,22 @@ bool Controller::Impl::evade(const ControllerInput& in, double distance, Decisio
   return true;
 }
 
+std::optional<planning::PathPosition> Controller::Impl::arm_position(const ControllerInput& in) const {
+  try {
+    return std::isnan(in.path_s) ? in.path->closest_position(q) : in.path->position_at(in.path_s);
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
 void Controller::Impl::check_and_avoid(const ControllerInput& in, double distance, Decision& d) {
   const planning::JointPath& path = *in.path;
-  planning::PathPosition here;
-  try {
-    here = std::isnan(in.path_s) ? path.closest_position(q) : path.position_at(in.path_s);
-  } catch (const InputError&) {
+  const std::optional<planning::PathPosition> position = arm_position(in);
+  if (!position) {
     stop(d, Reason::kInvalidState);
     return;
   }
+  const planning::PathPosition here = *position;
   // Stage 2: the rest of the path, at the safe distance, or at what the arm has now when it is closer.
   const double required = std::clamp(distance - kClearanceSlack, config.stop_distance_m, config.safe_distance_m);
   collision::PathCheckOptions options;
@@ -443,11 +446,8 @@ void Controller::Impl::replan(const ControllerInput& in, const collision::PathCh
   // Stage 3b: a local path from here to the local goal, every edge proven by the DCD, spliced into the path.
   const double t_plan = clock();
   d.replan_attempted = true;
-  const double static_here = checker.static_clearance(q);
-  const double static_goal = checker.static_clearance(goal.q);
-  const double static_required =
-      std::max(0.0, std::min({config.static_clearance_m, static_here - 1e-3, static_goal - 1e-3}));
-  checker.set_requirements(required, config.obstacle_margin_m, static_required);
+  checker.set_requirements(required, config.obstacle_margin_m,
+                           static_requirement(std::min(checker.static_clearance(q), checker.static_clearance(goal.q))));
   checker.set_use_octree(config.use_octree && ahead == seen);
   checker.set_max_checks(config.max_path_checks);
   // The region the local path may use: the box of here and the local goal, grown, within the joint limits.

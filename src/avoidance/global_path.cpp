@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "veer/avoidance/joint_bounds.hpp"
 #include "veer/avoidance/obstacle_checker.hpp"
 #include "veer/avoidance/static_obstacles.hpp"
 #include "veer/error.hpp"
@@ -17,11 +18,7 @@ planning::PlanResult plan_global_path(const robot::RobotModel& robot,
     throw InputError("global path: clearance must be >= 0 m, got " + std::to_string(clearance_m));
   }
   const robot::KinematicChain& chain = robot.chain;
-  planning::JointBounds bounds{Eigen::VectorXd(chain.dof()), Eigen::VectorXd(chain.dof())};
-  for (int j = 0; j < chain.dof(); ++j) {
-    bounds.lower[j] = chain.lower_limits()[j];
-    bounds.upper[j] = chain.upper_limits()[j];
-  }
+  const planning::JointBounds bounds = joint_bounds(chain, "global path");
   // Nothing is perceived yet: an empty, usable obstacle set, so that only the static scene constrains the path.
   perception::ObstacleSet nothing;
   nothing.status = perception::FrameStatus::kOk;
