@@ -91,5 +91,32 @@ TEST(FclAgreement, CylinderHullPenetrationDepthSeparatesExactly) {
   }
 }
 
+TEST(ForearmScene, NearTouchingAnswersAreCertifiedInEitherOrder) {
+  // Near contact GJK's cylinder step does most of the work (the closest points lie on the rim or the
+  // lateral surface): its answers must stay within the independent certificate, with the cylinder
+  // as either shape of the query.
+  for (int n : {128, 2048}) {
+    const FclScene s(n);
+    const auto poses = bench::poses(s.hull, bench::Case::kNearTouching, 60, 10);
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      const DistanceResult r = s.veer_distance(poses[k]);
+      ASSERT_TRUE(r.status == DistanceStatus::kSeparated || r.status == DistanceStatus::kTouching)
+          << "seed 10 n " << n << " pose " << k;
+      const bench::Certificate cert = bench::certify(s.hull, poses[k], r);
+      EXPECT_LE(cert.upper - cert.lower, 1e-8) << "seed 10 n " << n << " pose " << k;
+      EXPECT_GE(r.distance, cert.lower - 1e-12) << "seed 10 n " << n << " pose " << k;
+      DistanceCache cache;
+      const DistanceResult swapped =
+          distance(support_map(s.hull), Eigen::Isometry3d::Identity(), support_map(bench::kArm), poses[k], {}, cache);
+      EXPECT_NEAR(swapped.distance, r.distance, 2e-9) << "seed 10 n " << n << " pose " << k;
+      // FCL agrees, or its answer is provably wrong (outside the certified interval).
+      const double fcl = s.fcl_distance(poses[k], fcl::GST_INDEP, 1e-9);
+      EXPECT_TRUE(std::abs(fcl - r.distance) <= 1e-7 || fcl < cert.lower || fcl > cert.upper)
+          << "seed 10 n " << n << " pose " << k << " fcl " << fcl << " veer [" << cert.lower << ", " << cert.upper
+          << "]";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace veer::geometry

@@ -9,6 +9,7 @@
 
 #include "veer/geometry/minkowski_difference.hpp"
 #include "veer/geometry/penetration.hpp"
+#include "veer/geometry/rim_step.hpp"
 #include "veer/geometry/shape.hpp"
 #include "veer/geometry/simplex.hpp"
 #include "veer/geometry/support_map.hpp"
@@ -105,6 +106,117 @@ struct GjkSimplex {
   }
 };
 
+// The cylinder step's bookkeeping within one query: the other shape's point set it tried last (the
+// exact answer for a set does not change, so a set is not tried twice in a row) and a bound on the
+// number of tries.
+struct CylinderStepMemo {
+  std::array<Eigen::Vector3d, 3> last;
+  int last_count{0};
+  int tries{0};
+
+  bool same_as_last(const std::array<Eigen::Vector3d, 3>& set, int count) const {
+    if (tries == 0 || count != last_count) return false;
+    for (int i = 0; i < count; ++i) {
+      bool found = false;
+      for (int j = 0; j < count; ++j) found = found || last[j] == set[i];
+      if (!found) return false;
+    }
+    return true;
+  }
+};
+
+// GJK's cylinder step. GJK approaches a point of a cylinder's curved surface only linearly (its
+// support points are rim points, whose chords close in on the closest point). When one shape's core
+// is a cylinder, the other shape's distinct points in the simplex (up to 3) span a vertex, edge or
+// triangle F of that shape; if F is the other shape's closest feature, the closest pair of the
+// cylinder and F is found directly: on one end-disc rim (every cylinder point in the simplex lies
+// on the same rim) by closest_rim_point(), or on the lateral surface (the simplex spans both rims)
+// by closest_side_point(). The simplex is replaced by (cylinder point - F's vertices), re-solved,
+// when that is strictly closer to the origin: a valid GJK state (points of A ⊖ B whose closest
+// point is v), so the next support call either proves convergence (GJK's own duality gap, nothing
+// is taken on trust) or continues plain GJK from a better v. Returns true when replaced.
+template <bool kRimIsA, SupportMap A, SupportMap B>
+bool cylinder_step(const Rim& rim, const MinkowskiDifference<A, B>& md, GjkSimplex& s, SimplexSolution& sol,
+                   CylinderStepMemo& memo) {
+  constexpr int kMaxTries = 8;
+  if (memo.tries >= kMaxTries || s.n > 3) return false;
+  const std::array<Eigen::Vector3d, 4>& cyl = kRimIsA ? s.a : s.b;
+  const std::array<Eigen::Vector3d, 4>& other = kRimIsA ? s.b : s.a;
+  // One rim: every cylinder point has the same end-disc z. Otherwise (both rims, or points an
+  // earlier lateral step placed) the lateral surface is the candidate.
+  const double z = cyl[0].z();
+  bool one_rim = z == rim.half_length || z == -rim.half_length;
+  for (int k = 1; k < s.n; ++k) one_rim = one_rim && cyl[k].z() == z;
+  // The other shape's distinct points (in its own frame) and the same in the cylinder's frame.
+  std::array<Eigen::Vector3d, 3> set;
+  std::array<Eigen::Vector3d, 4> q;
+  int m = 0;
+  for (int k = 0; k < s.n; ++k) {
+    bool repeated = false;
+    for (int j = 0; j < m; ++j) repeated = repeated || set[j] == other[k];
+    if (repeated) continue;
+    set[m] = other[k];
+    q[m] = kRimIsA ? md.to_a(other[k]) : md.to_b(other[k]);
+    ++m;
+  }
+  if (memo.same_as_last(set, m)) return false;
+  memo.last = set;
+  memo.last_count = m;
+  ++memo.tries;
+  Eigen::Vector3d p_cyl;    // the cylinder's candidate closest point, its own frame
+  SimplexSolution feature;  // closest point of F to p_cyl, over q[k] - p_cyl
+  if (one_rim) {
+    // Start Newton from the angle of the current witness on the rim.
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (int k = 0; k < sol.count; ++k) p += sol.lambda[k] * cyl[sol.index[k]];
+    if (p.x() == 0.0 && p.y() == 0.0) p = cyl[0];
+    const RimClosest rc = closest_rim_point(rim.radius, z, q, m, std::atan2(p.y(), p.x()));
+    p_cyl = rc.p_rim;
+    feature = rc.feature;
+  } else {
+    if (!closest_side_point(rim.radius, rim.half_length, q, m, p_cyl)) return false;
+    std::array<Eigen::Vector3d, 4> w;
+    for (int k = 0; k < m; ++k) w[k] = q[k] - p_cyl;
+    feature = closest_point_to_origin(w, m);
+  }
+  const double vv = sol.v.squaredNorm();
+  if (!(feature.v.squaredNorm() < vv)) return false;
+  GjkSimplex next;
+  next.n = feature.count;
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  for (int k = 0; k < next.n; ++k) {
+    const Eigen::Vector3d& o = set[feature.index[k]];
+    if constexpr (kRimIsA) {
+      next.a[k] = p_cyl;
+      next.b[k] = o;
+      next.w[k] = p_cyl - q[feature.index[k]];
+    } else {
+      next.a[k] = o;
+      next.b[k] = p_cyl;
+      next.w[k] = o - md.to_a(p_cyl);
+    }
+    v += feature.lambda[k] * next.w[k];
+  }
+  // Rounding (B's side is rotated back) may undo a marginal gain: keep GJK's strict decrease.
+  if (!(v.squaredNorm() < vv)) return false;
+  s = next;
+  sol.count = next.n;
+  sol.index = {0, 1, 2, 3};
+  sol.lambda = feature.lambda;
+  sol.v = v;
+  return true;
+}
+
+// Tries the cylinder step on whichever shape is a cylinder (A first).
+template <SupportMap A, SupportMap B>
+void try_cylinder_step(const A& a, const B& b, const MinkowskiDifference<A, B>& md, GjkSimplex& s, SimplexSolution& sol,
+                       CylinderStepMemo& memo) {
+  if constexpr (HasRim<A>) {
+    if (cylinder_step<true>(a.rim(), md, s, sol, memo)) return;
+  }
+  if constexpr (HasRim<B>) cylinder_step<false>(b.rim(), md, s, sol, memo);
+}
+
 }  // namespace detail
 
 /// Distance between two support maps placed in the world (X_WA, X_WB: poses of their frames in W)
@@ -128,12 +240,14 @@ template <SupportMap A, SupportMap B>
 
   detail::GjkSimplex s;
   SimplexSolution sol;
+  detail::CylinderStepMemo rim_memo;
   if (cache.count >= 1 && cache.count <= 4) {
     // Warm start: the stored support pairs are still points of the shapes, so their differences
     // are points of A ⊖ B at the new poses and the reduced simplex is a valid upper bound.
     for (int k = 0; k < cache.count; ++k) s.push(md.rebuild(cache.a[k], cache.b[k]));
     sol = s.solve(false);
     s.keep(sol);
+    detail::try_cylinder_step(a, b, md, s, sol, rim_memo);
   } else {
     Eigen::Vector3d d = md.centre_offset();
     if (!(d.squaredNorm() > 0.0)) d = Eigen::Vector3d::UnitX();
@@ -161,14 +275,17 @@ template <SupportMap A, SupportMap B>
     ++iterations;
     // Lower bound: every point x of A ⊖ B satisfies x·v >= p.w·v (p is extreme along -v), so the
     // core distance is at least p.w·v / |v|.
-    lower = std::max(lower, p.w.dot(v) / v_norm);
+    const double lower_along_v = p.w.dot(v) / v_norm;
+    lower = std::max(lower, lower_along_v);
     // Cutoff: the proven lower bound already exceeds what the caller needs to know exactly.
     if (lower - margin > options.cutoff) {
       end = End::kCutoff;
       break;
     }
-    // Convergence: the gap |v| - lower bounds the error of |v| by the tolerance.
-    if (v_norm - lower <= std::max(abs_tol, rel_tol * v_norm)) {
+    // Convergence: the gap |v| - lower bounds the error of |v| by the tolerance. The gap along the
+    // current v is used (not the best bound so far), so the reported normal -v/|v| is itself proven:
+    // the shapes are separated along it by at least |v| - tolerance.
+    if (v_norm - lower_along_v <= std::max(abs_tol, rel_tol * v_norm)) {
       end = End::kConverged;
       break;
     }
@@ -184,6 +301,7 @@ template <SupportMap A, SupportMap B>
     }
     s.keep(next);
     sol = next;
+    detail::try_cylinder_step(a, b, md, s, sol, rim_memo);
   }
   if (!sol.v.allFinite()) return detail::invalid_input();  // non-finite shape data reached the kernel
   if (end == End::kIterationCap && (s.n == 4 || sol.v.norm() <= abs_tol)) end = End::kOverlap;

@@ -35,6 +35,8 @@ class MinkowskiDifference {
   }
   /// A point given in B's frame, expressed in A's frame.
   [[nodiscard]] Eigen::Vector3d to_a(const Eigen::Vector3d& p_B) const { return R_AB_ * p_B + p_AB_; }
+  /// A point given in A's frame, expressed in B's frame.
+  [[nodiscard]] Eigen::Vector3d to_b(const Eigen::Vector3d& p_A) const { return R_AB_.transpose() * (p_A - p_AB_); }
   /// The difference's point for a support pair stored earlier (after B moved relative to A).
   [[nodiscard]] SupportPoint rebuild(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
     return {a - to_a(b), a, b};

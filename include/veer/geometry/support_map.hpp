@@ -24,6 +24,20 @@ concept SupportMap = requires(const S& s, const Eigen::Vector3d& d, int& hint) {
   { s.centre() } -> std::convertible_to<Eigen::Vector3d>;
 };
 
+/// The end-disc rims of a cylinder core: circles of `radius` about the local z axis at
+/// z = ±half_length (metres). Every support point of such a core lies on one of them (or is a disc
+/// centre), which lets GJK replace its chord iterations there by an exact rim step (rim_step.hpp).
+struct Rim {
+  double radius{0.0};       ///< metres
+  double half_length{0.0};  ///< metres, |z| of the end discs
+};
+
+/// Support maps whose core is a cylinder: `rim()` describes its end-disc rims.
+template <class S>
+concept HasRim = requires(const S& s) {
+  { s.rim() } -> std::same_as<Rim>;
+};
+
 /// The single point at the local origin: the core of a sphere.
 struct PointSupport {
   /// Always the origin.
@@ -68,6 +82,8 @@ struct CylinderSupport {
   [[nodiscard]] double margin() const { return 0.0; }
   /// The cylinder's centre (the origin).
   [[nodiscard]] Eigen::Vector3d centre() const { return Eigen::Vector3d::Zero(); }
+  /// The end-disc rims.
+  [[nodiscard]] Rim rim() const { return {radius, half_length}; }
 };
 
 /// A box centred at the origin, axis-aligned in its local frame (see Box).
@@ -122,6 +138,8 @@ struct Inflated {
   [[nodiscard]] double margin() const { return core.margin() + radius; }
   /// The core's centre.
   [[nodiscard]] Eigen::Vector3d centre() const { return core.centre(); }
+  /// The core's rims, when it has them (an inflated cylinder).
+  [[nodiscard]] Rim rim() const requires HasRim<Core> { return core.rim(); }
 };
 
 /// `core` grown by `radius` metres (inflating an inflated map adds the radii).
@@ -150,5 +168,6 @@ template <SupportMap Core>
 
 static_assert(SupportMap<PointSupport> && SupportMap<SegmentSupport> && SupportMap<CylinderSupport> &&
               SupportMap<BoxSupport> && SupportMap<PolytopeSupport> && SupportMap<Inflated<CylinderSupport>>);
+static_assert(HasRim<CylinderSupport> && HasRim<Inflated<CylinderSupport>> && !HasRim<Inflated<SegmentSupport>>);
 
 }  // namespace veer::geometry
