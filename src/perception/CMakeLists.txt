@@ -6,6 +6,7 @@ veer_add_layer(perception
     camera_model.cpp
     convex_hull.cpp
     inner_voxel_deletion.cpp
+    lattice_hull.cpp
     voxel_clustering.cpp
     voxel_hull.cpp
     voxel_octree.cpp

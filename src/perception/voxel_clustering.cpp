@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 
 #include "voxel_hash_set.hpp"
 
@@ -17,10 +18,10 @@ void VoxelClustering::run(std::span<const VoxelKey> voxels) {
   order_.clear();
   offsets_.assign(1, 0);
   if (voxels.empty()) return;
-  // Columns along z on a dense (x, y) grid over the bounding box (padded by one cell, so that no
-  // neighbour needs a bounds check) when that grid is small next to the voxel count (a depth
-  // camera sees surfaces: columns are short, stray voxels far away cost one cell each); a hash set
-  // otherwise.
+  // Columns along z on a dense (x, y) grid and an occupancy bitmap over the bounding box (both
+  // padded by one cell, so that no neighbour needs a bounds check) when they are small next to
+  // the voxel count (a depth camera sees surfaces; stray voxels far away cost one cell each); a
+  // hash set otherwise.
   int lo[3] = {0xffff, 0xffff, 0xffff};
   int hi[3] = {0, 0, 0};
   for (const VoxelKey& k : voxels) {
@@ -32,7 +33,9 @@ void VoxelClustering::run(std::span<const VoxelKey> voxels) {
   }
   const std::size_t nx = static_cast<std::size_t>(hi[0] - lo[0] + 3);
   const std::size_t ny = static_cast<std::size_t>(hi[1] - lo[1] + 3);
-  if (nx * ny <= std::max<std::size_t>(std::size_t{1} << 20, 32 * voxels.size())) {
+  const std::size_t nz = static_cast<std::size_t>(hi[2] - lo[2] + 3);
+  if (nx * ny <= std::max<std::size_t>(std::size_t{1} << 20, 32 * voxels.size()) &&
+      nx * ny * nz <= std::max<std::size_t>(std::size_t{1} << 23, 256 * voxels.size())) {
     run_columns(voxels, lo[0], lo[1], nx * ny, ny);
   } else {
     run_hashed(voxels);
@@ -62,32 +65,46 @@ void VoxelClustering::run_columns(std::span<const VoxelKey> voxels, int x0, int 
   for (const VoxelKey& k : voxels) ++column_start_[cell(k) + 2];
   for (std::size_t c = 2; c < cells + 2; ++c) column_start_[c] += column_start_[c - 1];
   for (int i : by_z_) column_voxels_[column_start_[cell(voxels[i]) + 1]++] = i;
-  // Breadth-first search; neighbours in the order (dx, dy, dz) ascending, as the hashed search.
+  // Occupancy bitmap over the padded box, cleared bit by bit as voxels are reached: a neighbour
+  // test is one bit test, and only a newly reached voxel needs its index, found by bisecting its
+  // column (by z) once. Breadth-first search; neighbours in the order (dx, dy, dz) ascending, as
+  // the hashed search.
+  const std::size_t nz = static_cast<std::size_t>(z1 - z0 + 3);
+  auto bit = [&](const VoxelKey& k) { return cell(k) * nz + static_cast<std::size_t>(k.z - z0 + 1); };
+  occupied_.assign((cells * nz + 63) / 64, 0);
+  for (const VoxelKey& k : voxels) {
+    const std::size_t b = bit(k);
+    occupied_[b >> 6] |= std::uint64_t{1} << (b & 63);
+  }
+  auto find = [&](std::size_t c, int z) {
+    const int* p = column_voxels_.data() + column_start_[c];
+    const int* end = column_voxels_.data() + column_start_[c + 1];
+    return *std::lower_bound(p, end, z, [&](int j, int zz) { return voxels[j].z < zz; });
+  };
   const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(ny);
+  const std::ptrdiff_t plane = static_cast<std::ptrdiff_t>(ny * nz);
+  const std::ptrdiff_t column = static_cast<std::ptrdiff_t>(nz);
   for (std::size_t seed = 0; seed < voxels.size(); ++seed) {
     if (visited_[seed] != 0) continue;
     visited_[seed] = 1;
+    const std::size_t seed_bit = bit(voxels[seed]);
+    occupied_[seed_bit >> 6] &= ~(std::uint64_t{1} << (seed_bit & 63));
     std::size_t head = order_.size();
     order_.push_back(static_cast<int>(seed));
     while (head < order_.size()) {
       const VoxelKey k = voxels[order_[head++]];
-      const std::ptrdiff_t centre = static_cast<std::ptrdiff_t>(cell(k));
+      const std::ptrdiff_t centre = static_cast<std::ptrdiff_t>(bit(k));
+      const std::ptrdiff_t centre_cell = static_cast<std::ptrdiff_t>(cell(k));
       for (std::ptrdiff_t dx = -1; dx <= 1; ++dx) {
         for (std::ptrdiff_t dy = -1; dy <= 1; ++dy) {
-          const std::size_t c = static_cast<std::size_t>(centre + dx * row + dy);
-          const int* p = column_voxels_.data() + column_start_[c];
-          const int* end = column_voxels_.data() + column_start_[c + 1];
-          // Columns longer than a few voxels (a surface along z) are bisected to z - 1.
-          if (end - p > 3) p = std::lower_bound(p, end, k.z - 1, [&](int j, int z) { return voxels[j].z < z; });
-          for (; p < end; ++p) {
-            const int j = *p;
-            const int dz = voxels[j].z - k.z;
-            if (dz < -1) continue;
-            if (dz > 1) break;
-            if (visited_[j] == 0) {
-              visited_[j] = 1;
-              order_.push_back(j);
-            }
+          for (std::ptrdiff_t dz = -1; dz <= 1; ++dz) {
+            const std::size_t b = static_cast<std::size_t>(centre + dx * plane + dy * column + dz);
+            const std::uint64_t mask = std::uint64_t{1} << (b & 63);
+            if ((occupied_[b >> 6] & mask) == 0) continue;
+            occupied_[b >> 6] &= ~mask;
+            const int j = find(static_cast<std::size_t>(centre_cell + dx * row + dy), k.z + static_cast<int>(dz));
+            visited_[j] = 1;
+            order_.push_back(j);
           }
         }
       }

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "lattice_hull.hpp"
 #include "qhull_hull.hpp"
 #include "veer/error.hpp"
 
@@ -152,7 +153,16 @@ geometry::ConvexPolytope voxel_hull(std::span<const VoxelKey> voxels, double res
   std::vector<Eigen::Vector3d> corners;
   voxel_hull_candidates(voxels, corners);
   if (hull_points != nullptr) *hull_points = static_cast<int>(corners.size());
-  // The candidates hold every vertex of a solid (at least one whole cube), so they span 3-D.
+  // The candidates are lattice points: an exact integer hull, several times faster than Qhull on
+  // this input (its many coplanar points cost Qhull facet merging) and with the same vertices.
+  // The candidates hold every vertex of a solid (at least one whole cube), so they span 3-D; Qhull
+  // stays as the fallback should the exact construction ever report an inconsistency.
+  std::vector<std::array<int, 3>> lattice;
+  lattice.reserve(corners.size());
+  for (const Eigen::Vector3d& c : corners) {
+    lattice.push_back({static_cast<int>(c.x()), static_cast<int>(c.y()), static_cast<int>(c.z())});
+  }
+  if (auto hull = detail::lattice_hull(lattice, resolution)) return std::move(*hull);
   return detail::solid_hull(corners, resolution);
 }
 

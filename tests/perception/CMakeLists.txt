@@ -10,12 +10,15 @@ veer_add_test(perception_test
     camera_model_test.cpp
     convex_hull_test.cpp
     inner_voxel_deletion_test.cpp
+    lattice_hull_test.cpp
     voxel_clustering_test.cpp
     voxel_hull_test.cpp
     voxel_octree_test.cpp
     obstacle_pipeline_test.cpp
   # veer::io reads the real clouds (tests may use any layer).
   DEPS veer::perception veer::io veer_perception_test_support octomap)
+# The exact lattice hull is internal (src/perception/lattice_hull.hpp); tested directly.
+target_include_directories(perception_test PRIVATE ${PROJECT_SOURCE_DIR}/src/perception)
 
 veer_add_test(perception_alloc_test
   SOURCES obstacle_pipeline_alloc_test.cpp

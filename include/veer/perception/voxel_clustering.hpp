@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
@@ -39,10 +40,11 @@ class VoxelClustering {
   void run_hashed(std::span<const VoxelKey> voxels);
 
   std::unique_ptr<detail::VoxelHashSet> index_;
-  std::vector<int> column_start_;   // column search: per (x, y) cell, start of its voxels (see run_columns)
-  std::vector<int> z_start_;        // column search: counting sort by z
-  std::vector<int> by_z_;           // column search: voxel indices ordered by z
-  std::vector<int> column_voxels_;  // column search: voxel indices grouped by column, by z within one
+  std::vector<int> column_start_;        // column search: per (x, y) cell, start of its voxels (see run_columns)
+  std::vector<int> z_start_;             // column search: counting sort by z
+  std::vector<int> by_z_;                // column search: voxel indices ordered by z
+  std::vector<int> column_voxels_;       // column search: voxel indices grouped by column, by z within one
+  std::vector<std::uint64_t> occupied_;  // column search: bitmap of the voxels not reached yet
   std::vector<char> visited_;
   std::vector<int> order_;
   std::vector<int> offsets_{0};
