@@ -70,15 +70,6 @@ struct BlockedCase {
   veer::geometry::PlacedShape truth;  // the cube itself, for the dense ground truth
 };
 
-// What a re-plan of a case has to solve, as veer's controller posed it: from the arm to its local goal, within its
-// sampling region, at its required clearance from the cube grown by the obstacle margin.
-struct ReplanProblem {
-  VectorXd start;
-  VectorXd local_goal;
-  veer::planning::JointBounds region;
-  double clearance_m{0.0};
-};
-
 // Random straight global paths (1.4-2.2 rad) through the arm's workspace, each blocked by an 8 cm cube at a random
 // link (forearm to hand) 0.3-0.6 rad ahead of the arm, the arm at least 12 cm from it. Fixed seed.
 std::vector<BlockedCase> blocked_suite(const veer::robot::RobotModel& robot, int count) {
@@ -189,7 +180,7 @@ struct ReplanTally {
 // veer's problem for each case (nullopt where it predicts no collision or finds no clear local goal), and its
 // local path's dense-ground-truth clearance; computed once.
 struct VeerOutcome {
-  std::optional<ReplanProblem> problem;
+  std::optional<veer::avoidance::ReplanProblem> problem;
   double local_path_clearance{0.0};
 };
 const std::vector<VeerOutcome>& veer_outcomes() {
@@ -199,22 +190,12 @@ const std::vector<VeerOutcome>& veer_outcomes() {
       Controller controller(baxter(), {}, replan_config());
       const Decision d = step(controller, c.path, c.s_arm, c.obstacles, true);
       VeerOutcome o;
-      if (d.action == Action::kNewPath && d.closest) {
+      if (d.action == Action::kNewPath && d.replan) {
         const auto& w = d.path->waypoints();
-        std::vector<VectorXd> local(w.begin(), w.end() - 1);  // up to the local goal (the rest is the global path)
-        const ControllerConfig cfg = replan_config();
-        ReplanProblem p;
-        p.start = w.front();
-        p.local_goal = local.back();
-        p.clearance_m = std::clamp(d.closest->distance - 0.005, cfg.stop_distance_m, cfg.safe_distance_m);
-        p.region.lower = p.start.cwiseMin(p.local_goal).array() - cfg.plan_region_rad;
-        p.region.upper = p.start.cwiseMax(p.local_goal).array() + cfg.plan_region_rad;
-        for (int j = 0; j < 7; ++j) {
-          p.region.lower[j] = std::max(p.region.lower[j], baxter().chain.lower_limits()[j]);
-          p.region.upper[j] = std::min(p.region.upper[j], baxter().chain.upper_limits()[j]);
-        }
-        o.problem = p;
-        o.local_path_clearance = true_clearance(local, c.truth);
+        o.problem = *d.replan;
+        // The local path: up to the local goal, where the rest of the global path is spliced on.
+        const auto goal = std::find(w.begin(), w.end(), o.problem->local_goal);
+        o.local_path_clearance = true_clearance(std::vector<VectorXd>(w.begin(), goal + (goal != w.end())), c.truth);
       }
       out.push_back(std::move(o));
     }
@@ -250,7 +231,7 @@ void BM_Replan(benchmark::State& state) {
     ++tally.solved;
     if (seconds <= config.plan_budget_s) ++tally.within_budget;
     const auto& o = outcomes[k];
-    if (o.problem && o.local_path_clearance < o.problem->clearance_m + config.obstacle_margin_m - 1e-3) {
+    if (o.problem && o.local_path_clearance < o.problem->clearance_m + o.problem->obstacle_margin_m - 1e-3) {
       ++tally.too_close;
     }
     if (o.problem && o.local_path_clearance < 0.0) ++tally.touching;
@@ -275,7 +256,7 @@ void BM_ReplanFclOmpl(benchmark::State& state) {
     if (!problem) continue;
     const veer::bench::FclOmplResult r = veer::bench::fcl_ompl_replan(
         baxter(), suite()[k].obstacles, problem->region, problem->start, problem->local_goal, problem->clearance_m,
-        config.obstacle_margin_m, config.plan_budget_s);
+        problem->obstacle_margin_m, config.plan_budget_s);
     ++tally.attempts;
     tally.ms.push_back(1e3 * r.seconds);
     if (!r.path) continue;
@@ -284,7 +265,7 @@ void BM_ReplanFclOmpl(benchmark::State& state) {
     state.PauseTiming();
     if (!clearance[k]) clearance[k] = true_clearance(*r.path, suite()[k].truth);
     state.ResumeTiming();
-    if (*clearance[k] < problem->clearance_m + config.obstacle_margin_m - 1e-3) ++tally.too_close;
+    if (*clearance[k] < problem->clearance_m + problem->obstacle_margin_m - 1e-3) ++tally.too_close;
     if (*clearance[k] < 0.0) ++tally.touching;
   }
   tally.report(state);

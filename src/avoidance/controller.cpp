@@ -446,16 +446,20 @@ void Controller::Impl::replan(const ControllerInput& in, const collision::PathCh
   // Stage 3b: a local path from here to the local goal, every edge proven by the DCD, spliced into the path.
   const double t_plan = clock();
   d.replan_attempted = true;
-  checker.set_requirements(required, config.obstacle_margin_m,
-                           static_requirement(std::min(checker.static_clearance(q), checker.static_clearance(goal.q))));
+  ReplanProblem& problem = d.replan.emplace();
+  problem.start = q;
+  problem.local_goal = goal.q;
+  problem.clearance_m = required;
+  problem.obstacle_margin_m = config.obstacle_margin_m;
+  problem.static_clearance_m =
+      static_requirement(std::min(checker.static_clearance(q), checker.static_clearance(goal.q)));
+  // The region the local path may use: the box of here and the local goal, grown, within the joint limits.
+  problem.region.lower = (q.cwiseMin(goal.q).array() - config.plan_region_rad).matrix().cwiseMax(limits.lower);
+  problem.region.upper = (q.cwiseMax(goal.q).array() + config.plan_region_rad).matrix().cwiseMin(limits.upper);
+  checker.set_requirements(problem.clearance_m, problem.obstacle_margin_m, problem.static_clearance_m);
   checker.set_use_octree(config.use_octree && ahead == seen);
   checker.set_max_checks(config.max_path_checks);
-  // The region the local path may use: the box of here and the local goal, grown, within the joint limits.
-  planning::JointBounds region{q.cwiseMin(goal.q).array() - config.plan_region_rad,
-                               q.cwiseMax(goal.q).array() + config.plan_region_rad};
-  region.lower = region.lower.cwiseMax(limits.lower);
-  region.upper = region.upper.cwiseMin(limits.upper);
-  planning::LocalPlanner planner(std::move(region), planner_options(config));
+  planning::LocalPlanner planner(problem.region, planner_options(config));
   const planning::PlanResult plan = planner.plan(q, goal.q, checker, checker, config.seed);
   bool spliced = false;
   if (plan.status == planning::PlanStatus::kSolved && plan.path) {

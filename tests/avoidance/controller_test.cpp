@@ -150,6 +150,22 @@ TEST(Controller, BlockedPathIsReplannedAroundTheObstacleAndRejoinsTheGlobalPath)
   const double required = std::min(c.config().safe_distance_m, d.closest->distance - 0.005);
   EXPECT_GT(truth.min_clearance, required - 5e-4) << "dense samples: " << truth.samples;
 
+  // The decision says what the re-plan solved: from the arm to the rejoining point, at the required clearance,
+  // in a region that holds both ends and stays within the joint limits.
+  ASSERT_TRUE(d.replan.has_value());
+  EXPECT_EQ(d.replan->start, f.path.at(s_arm));
+  EXPECT_EQ(d.replan->local_goal, p.waypoint(p.waypoint_count() - 2));
+  EXPECT_DOUBLE_EQ(d.replan->clearance_m, required);
+  EXPECT_EQ(d.replan->obstacle_margin_m, c.config().obstacle_margin_m);
+  const auto& limits_lower = f.robot.chain.lower_limits();
+  const auto& limits_upper = f.robot.chain.upper_limits();
+  for (int j = 0; j < f.robot.chain.dof(); ++j) {
+    EXPECT_LE(d.replan->region.lower[j], std::min(d.replan->start[j], d.replan->local_goal[j])) << "joint " << j;
+    EXPECT_GE(d.replan->region.upper[j], std::max(d.replan->start[j], d.replan->local_goal[j])) << "joint " << j;
+    EXPECT_GE(d.replan->region.lower[j], limits_lower[j]) << "joint " << j;
+    EXPECT_LE(d.replan->region.upper[j], limits_upper[j]) << "joint " << j;
+  }
+
   // Following the new path from the arm, the path check finds it free.
   const Decision next = step_at(c, p, 0.0, &set);
   EXPECT_NE(next.action, Action::kStop) << to_string(next.reason);

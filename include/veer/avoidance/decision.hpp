@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "veer/planning/joint_path.hpp"
+#include "veer/planning/local_planner.hpp"
 
 namespace veer::avoidance {
 
@@ -68,6 +69,17 @@ struct StageTimes {
   double total_s{0.0};       ///< the whole step
 };
 
+/// The local re-plan a step posed (stage 3b): what the planner had to solve, for logs and tools that solve the
+/// same problem another way.
+struct ReplanProblem {
+  Eigen::VectorXd start;           ///< the arm's configuration, rad
+  Eigen::VectorXd local_goal;      ///< the local goal on the executed path, rad
+  planning::JointBounds region;    ///< the box the planner sampled in (within the joint limits), rad
+  double clearance_m{0.0};         ///< clearance every configuration keeps from the perceived obstacles ...
+  double obstacle_margin_m{0.0};   ///< ... each grown by this much, m
+  double static_clearance_m{0.0};  ///< clearance from the known static scene, m
+};
+
 /// One step's answer, with what it was based on.
 struct Decision {
   Action action{Action::kStop};          ///< see Action
@@ -83,6 +95,7 @@ struct Decision {
   std::optional<PredictedCollision> predicted;  ///< when a path check predicted a collision
   bool path_checked{false};                     ///< a path check of the path ahead ran this step
   bool replan_attempted{false};                 ///< a local re-plan ran this step
+  std::optional<ReplanProblem> replan;          ///< when replan_attempted: what it had to solve
   StageTimes times;                             ///< per-stage compute times
 };
 
