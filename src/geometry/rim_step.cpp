@@ -11,8 +11,9 @@ namespace veer::geometry {
 namespace {
 
 // Newton steps below this (radians) are final: the next error is of the order of its square,
-// far below what GJK's tolerance resolves on the rim (1e-14 rad on a 0.06 m rim is 1e-15 m).
-constexpr double kFinalStep = 1e-7;
+// far below what GJK's tolerance resolves on the rim (1e-10 rad on a 0.2 m rim is 2e-11 m along
+// the rim, which changes the distance only at second order).
+constexpr double kFinalStep = 1e-3;
 // Bounded work: from GJK's estimate Newton needs 2-4 steps; more means the rim is not the feature.
 constexpr int kMaxEvaluations = 8;
 // Largest step (radians): keeps Newton in the basin when the start is poor.
@@ -22,18 +23,24 @@ constexpr double kMaxStep = 0.5;
 
 RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Vector3d, 4>& q, int count,
                              double theta0) {
-  double theta = theta0;
-  bool last = false;
-  if (count == 1) {
-    // A single point: the rim point in the direction of its projection on the disc's plane.
-    if (q[0].x() != 0.0 || q[0].y() != 0.0) theta = std::atan2(q[0].y(), q[0].x());
-    last = true;
-  }
+  return closest_rim_point(radius, z, q, count, Eigen::Vector2d(std::cos(theta0), std::sin(theta0)));
+}
+
+RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Vector3d, 4>& q, int count,
+                             Eigen::Vector2d u) {
+  // The angle is carried as the unit vector u = (cos t, sin t): no trigonometry in the loop. A
+  // Newton step dt turns u by atan(dt) (u + dt * tangent, renormalised), which differs from dt by
+  // dt^3 / 3 and so keeps the quadratic convergence.
+  if (!(u.squaredNorm() > 0.0)) u = Eigen::Vector2d::UnitX();
+  u.normalize();
   RimClosest best;
   best.distance_sq = INFINITY;
+  bool last = false;
+  // The active sub-feature the previous closed-form jump assumed (count 0: none).
+  SimplexSolution jumped;
   for (int evaluation = 1; evaluation <= kMaxEvaluations; ++evaluation) {
-    const double c = std::cos(theta);
-    const double s = std::sin(theta);
+    const double c = u.x();
+    const double s = u.y();
     const Eigen::Vector3d p(radius * c, radius * s, z);
     std::array<Eigen::Vector3d, 4> w;
     for (int i = 0; i < count; ++i) w[i] = q[i] - p;
@@ -46,25 +53,39 @@ RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Ve
     }
     best.evaluations = evaluation;
     if (last) break;
-    // Derivatives of g/2 with D = -f.v, P' = radius * tangent, P'' = -radius * radial.
-    const Eigen::Vector3d tangent(-s, c, 0.0);
-    const double slope = -radius * f.v.dot(tangent);
-    double bend = radius * radius;  // P'ᵀ(I - J)P': the part of P' that moves away from the feature
-    if (f.count == 2) {
+    // A closed-form jump is exact when the active sub-feature stayed the one it assumed.
+    if (jumped.count != 0 && jumped.count == f.count && jumped.index == f.index) break;
+    jumped.count = 0;
+    Eigen::Vector2d next;
+    if (f.count == 1) {
+      // Closest to one vertex: the rim point towards the vertex's projection (closed form).
+      next = q[f.index[0]].head<2>();
+      if (!(next.squaredNorm() > 0.0)) break;  // above the centre: every rim point is as close
+      jumped = f;
+    } else if (f.count == 3) {
+      // Closest to the triangle's interior: the rim point deepest towards the plane, i.e. the
+      // rim point opposite the plane normal's horizontal part (normal oriented towards the rim).
+      Eigen::Vector3d n = (w[f.index[1]] - w[f.index[0]]).cross(w[f.index[2]] - w[f.index[0]]);
+      if (n.dot(f.v) > 0.0) n = -n;  // f.v runs from the rim point to the plane: n now points back
+      next = -n.head<2>();
+      if (!(next.squaredNorm() > 0.0)) break;  // plane parallel to the disc: every rim point is as close
+      jumped = f;
+    } else {
+      // Closest to an edge: Newton on g/2 with D = -f.v, P' = radius * tangent, P'' = -radius * radial.
+      const Eigen::Vector3d tangent(-s, c, 0.0);
+      const double slope = -radius * f.v.dot(tangent);
+      // P'ᵀ(I - J)P': the part of P' that moves away from the edge.
       const Eigen::Vector3d e = w[f.index[1]] - w[f.index[0]];
       const double et = e.dot(tangent);
-      bend *= 1.0 - et * et / e.squaredNorm();
-    } else if (f.count == 3) {
-      const Eigen::Vector3d n = (w[f.index[1]] - w[f.index[0]]).cross(w[f.index[2]] - w[f.index[0]]);
-      const double nt = n.dot(tangent);
-      bend *= nt * nt / n.squaredNorm();
+      const double bend = radius * radius * (1.0 - et * et / e.squaredNorm());
+      const double curvature = bend + radius * f.v.dot(Eigen::Vector3d(c, s, 0.0));
+      // Not locally convex in the angle: the rim is not where the closest point is.
+      if (!(curvature > 0.0)) break;
+      const double step = std::clamp(-slope / curvature, -kMaxStep, kMaxStep);
+      next = u + step * Eigen::Vector2d(-s, c);
+      last = std::abs(step) < kFinalStep;
     }
-    const double curvature = bend + radius * f.v.dot(Eigen::Vector3d(c, s, 0.0));
-    // Not locally convex in the angle: the rim is not where the closest point is.
-    if (!(curvature > 0.0)) break;
-    const double step = std::clamp(-slope / curvature, -kMaxStep, kMaxStep);
-    theta += step;
-    last = std::abs(step) < kFinalStep;
+    u = next.normalized();
   }
   return best;
 }

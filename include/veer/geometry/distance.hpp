@@ -170,7 +170,7 @@ bool cylinder_step(const Rim& rim, const MinkowskiDifference<A, B>& md, GjkSimpl
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
     for (int k = 0; k < sol.count; ++k) p += sol.lambda[k] * cyl[sol.index[k]];
     if (p.x() == 0.0 && p.y() == 0.0) p = cyl[0];
-    const RimClosest rc = closest_rim_point(rim.radius, z, q, m, std::atan2(p.y(), p.x()));
+    const RimClosest rc = closest_rim_point(rim.radius, z, q, m, Eigen::Vector2d(p.x(), p.y()));
     p_cyl = rc.p_rim;
     feature = rc.feature;
   } else {

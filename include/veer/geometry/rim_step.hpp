@@ -28,6 +28,10 @@ struct RimClosest {
 /// needs optimality verifies it, as GJK does with its duality gap).
 [[nodiscard]] RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Vector3d, 4>& q, int count,
                                            double theta0);
+/// As above, with the start angle given as a direction in the disc's plane: `u` = (cos t, sin t)
+/// up to a positive factor (zero: the +x direction). No trigonometry (the form GJK calls).
+[[nodiscard]] RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Vector3d, 4>& q, int count,
+                                           Eigen::Vector2d u);
 
 /// The point of the lateral surface of the cylinder {x² + y² = radius², |z| <= half_length} (local
 /// frame, metres) that faces the convex hull of q[0 .. count) (count 1..3, cylinder frame) across the
