@@ -48,6 +48,8 @@ class Builder {
     p_.reserve(points.size());
     for (const auto& q : points) p_.push_back({q[0], q[1], q[2]});
     next_.assign(p_.size(), -1);
+    // A run creates a few faces per point (2 n - 4 remain); reserved so that they are not copied.
+    faces_.reserve(8 * p_.size() + 16);
   }
 
   // False when the points do not span 3-D or the construction became inconsistent.

@@ -460,9 +460,15 @@ FrameStatus ObstaclePipeline::finish_prepare(ObstacleSet& out) {
   // Voxels: unique keys in order of first hit.
   voxel_index_->clear();
   voxel_index_->reserve(point_keys_.size());
+  // Neighbouring pixels often fall into one voxel: a repeat of the previous key is skipped before
+  // the hash look-up (the order of first hits is unchanged).
+  std::uint64_t previous = ~std::uint64_t{0};
   for (const VoxelKey& k : point_keys_) {
+    const std::uint64_t p = k.packed();
+    if (p == previous) continue;
+    previous = p;
     bool inserted = false;
-    voxel_index_->insert(k.packed(), inserted);
+    voxel_index_->insert(p, inserted);
   }
   voxels_.clear();
   for (std::uint64_t p : voxel_index_->keys()) voxels_.push_back(VoxelKey::unpack(p));

@@ -97,12 +97,18 @@ void VoxelClustering::run_columns(std::span<const VoxelKey> voxels, int x0, int 
       const std::ptrdiff_t centre_cell = static_cast<std::ptrdiff_t>(cell(k));
       for (std::ptrdiff_t dx = -1; dx <= 1; ++dx) {
         for (std::ptrdiff_t dy = -1; dy <= 1; ++dy) {
-          for (std::ptrdiff_t dz = -1; dz <= 1; ++dz) {
-            const std::size_t b = static_cast<std::size_t>(centre + dx * plane + dy * column + dz);
-            const std::uint64_t mask = std::uint64_t{1} << (b & 63);
-            if ((occupied_[b >> 6] & mask) == 0) continue;
-            occupied_[b >> 6] &= ~mask;
-            const int j = find(static_cast<std::size_t>(centre_cell + dx * row + dy), k.z + static_cast<int>(dz));
+          // The three bits dz = -1, 0, 1 of this column at once (most columns have none set).
+          const std::size_t first = static_cast<std::size_t>(centre + dx * plane + dy * column - 1);
+          const std::size_t word = first >> 6;
+          const unsigned shift = static_cast<unsigned>(first & 63);
+          std::uint64_t window = occupied_[word] >> shift;
+          if (shift > 61) window |= occupied_[word + 1] << (64 - shift);
+          window &= 7;
+          for (int dz = 0; window != 0; ++dz, window >>= 1) {
+            if ((window & 1) == 0) continue;
+            const std::size_t b = first + static_cast<std::size_t>(dz);
+            occupied_[b >> 6] &= ~(std::uint64_t{1} << (b & 63));
+            const int j = find(static_cast<std::size_t>(centre_cell + dx * row + dy), k.z + dz - 1);
             visited_[j] = 1;
             order_.push_back(j);
           }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
+#include <cmath>
 #include <random>
 
 #include "veer/error.hpp"
@@ -31,6 +32,35 @@ TEST(VoxelOctree, KeysEqualOctomapKeys) {
     }
     VoxelKey k;
     EXPECT_FALSE(voxel_key(Eigen::Vector3f(1e6F, 0, 0), 1.0 / res, k));
+  }
+}
+
+// Coordinates on voxel boundaries (exact multiples of the resolution, either sign), next to them,
+// and at the ends of the key range give OctoMap's keys; beyond the range and NaN give none.
+TEST(VoxelOctree, KeysOnBoundariesAndRangeEndsEqualOctomapKeys) {
+  for (const double res : {0.01, 0.02, 0.05}) {
+    octomap::OcTree tree(res);
+    std::vector<float> coordinates;
+    for (int i = -300; i <= 300; ++i) {
+      const float c = static_cast<float>(i * res);
+      coordinates.insert(coordinates.end(), {c, std::nextafter(c, -1e9F), std::nextafter(c, 1e9F)});
+    }
+    const float end = static_cast<float>(32768 * res);
+    for (float c : {end, -end}) {
+      coordinates.insert(coordinates.end(), {c, std::nextafter(c, 0.0F), std::nextafter(c, 2 * c)});
+    }
+    for (float c : coordinates) {
+      const Eigen::Vector3f p(c, -c, 0.5F * c);
+      VoxelKey ours;
+      octomap::OcTreeKey theirs;
+      const bool theirs_ok = tree.coordToKeyChecked(octomap::point3d(p.x(), p.y(), p.z()), theirs);
+      ASSERT_EQ(voxel_key(p, 1.0 / res, ours), theirs_ok) << "coordinate " << c << " res " << res;
+      if (theirs_ok) {
+        ASSERT_EQ(ours, (VoxelKey{theirs[0], theirs[1], theirs[2]})) << "coordinate " << c;
+      }
+    }
+    VoxelKey k;
+    EXPECT_FALSE(voxel_key(Eigen::Vector3f(std::nanf(""), 0, 0), 1.0 / res, k));
   }
 }
 

@@ -34,12 +34,16 @@ struct VoxelKey {
 /// Key of world point p_W in a grid of `inverse_resolution` = 1 / r (1/m), computed exactly as
 /// octomap::OcTree::coordToKeyChecked does for a point3d (float coordinates widened to double).
 /// Returns false, leaving `key` unspecified, when the point is outside the key range (|coordinate|
-/// about 32768 r).
+/// about 32768 r) or not a number.
 [[nodiscard]] inline bool voxel_key(const Eigen::Vector3f& p_W, double inverse_resolution, VoxelKey& key) {
   int k[3];
   for (int i = 0; i < 3; ++i) {
-    k[i] = static_cast<int>(std::floor(inverse_resolution * static_cast<double>(p_W[i]))) + kVoxelKeyOffset;
-    if (k[i] < 0 || k[i] >= 2 * kVoxelKeyOffset) return false;
+    // floor(s) + 32768 is a key iff s is in [-32768, 32768) (false for NaN too); inside that range
+    // truncation corrected by one below zero is floor, without a call into libm.
+    const double s = inverse_resolution * static_cast<double>(p_W[i]);
+    if (!(s >= -kVoxelKeyOffset && s < kVoxelKeyOffset)) return false;
+    const int t = static_cast<int>(s);
+    k[i] = (static_cast<double>(t) > s ? t - 1 : t) + kVoxelKeyOffset;
   }
   key = {static_cast<std::uint16_t>(k[0]), static_cast<std::uint16_t>(k[1]), static_cast<std::uint16_t>(k[2])};
   return true;
