@@ -70,11 +70,10 @@ std::int64_t cross(std::int64_t ob, std::int64_t oc, std::int64_t pb, std::int64
   return (pb - ob) * (qc - oc) - (pc - oc) * (qb - ob);
 }
 
-// `keys` are corners packed for axis a, unique. Sorts them and sets mark bit `bit` on those that
+// `keys` are corners packed for axis a, unique and sorted. Sets mark bit `bit` on those that
 // are vertices of the 2-D hull of the corners in their plane normal to axis a: Andrew's monotone
 // chain per plane, collinear points dropped, exact on integers.
 void mark_plane_vertices(std::vector<std::uint64_t>& keys, std::uint64_t bit, std::vector<int>& chain) {
-  std::sort(keys.begin(), keys.end());
   auto plane = [](std::uint64_t k) { return k >> (2 * kBits + 3); };
   auto b_of = [](std::uint64_t k) { return static_cast<std::int64_t>((k >> (kBits + 3)) & kMask); };
   auto c_of = [](std::uint64_t k) { return static_cast<std::int64_t>((k >> 3) & kMask); };
@@ -132,17 +131,14 @@ int voxel_hull_candidates(std::span<const VoxelKey> voxels, std::vector<Eigen::V
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   // A hull vertex is an extreme point of every subset that holds it, so in particular a vertex of
-  // the 2-D hull of the candidates in each of its three axis planes. The last pass (axis 0) leaves
-  // the corners sorted by (x, y, z).
+  // the 2-D hull of the candidates in its plane normal to z. (The same test in the x and y planes
+  // removes fewer corners than its two more sorts cost the exact hull that follows: measured on
+  // the benchmark's frames.) Keys packed for axis 2 sort by (z, x, y).
   std::vector<int> chain;
-  for (int a = 2; a >= 0; --a) {
-    mark_plane_vertices(keys, std::uint64_t{1} << a, chain);
-    if (a == 0) break;
-    for (std::uint64_t& k : keys) k = pack(unpack(k, a), a - 1, static_cast<std::uint8_t>(k & 7));
-  }
+  mark_plane_vertices(keys, 1, chain);
   for (std::uint64_t k : keys) {
-    if ((k & 7) != 7) continue;
-    const Corner p = unpack(k, 0);
+    if ((k & 1) == 0) continue;
+    const Corner p = unpack(k, 2);
     corners.emplace_back(p[0], p[1], p[2]);
   }
   return kept;

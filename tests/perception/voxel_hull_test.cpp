@@ -133,7 +133,10 @@ TEST(VoxelHull, DegenerateClustersGiveTheirBoundingBoxes) {
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 3; ++j) plane.push_back({std::uint16_t(32760 + i), std::uint16_t(32770 + j), 40000});
   const auto slab = voxel_hull(plane, kRes);
-  EXPECT_NEAR(slab.volume(), 12 * kRes * kRes * kRes, 1e-17);
+  EXPECT_EQ(slab.vertex_count(), 8);
+  // The slab lies 72 m up: its volume, summed over the triangles from the origin, is exact only to
+  // rounding relative to that distance.
+  EXPECT_NEAR(slab.volume(), 12 * kRes * kRes * kRes, 1e-9 * 12 * kRes * kRes * kRes);
   expect_contains_every_cube(slab, plane, 0);
   // A diagonal line: a true 3-D hull, not a box, but still containing every cube.
   std::vector<VoxelKey> diagonal;
