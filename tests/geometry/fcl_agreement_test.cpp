@@ -118,5 +118,23 @@ TEST(ForearmScene, NearTouchingAnswersAreCertifiedInEitherOrder) {
   }
 }
 
+TEST(ForearmScene, WarmSequenceGivesTheColdAnswer) {
+  // The benchmark's warm-started loop (1 mm per query, cylinder as A): warm queries start with the
+  // cylinder step on the cached simplex; they must give the cold answer and stay certified.
+  const FclScene s(128);
+  const auto sequence = bench::warm_sequence(s.hull, 150, 11);
+  ASSERT_GT(sequence.size(), 200u);
+  DistanceCache warm;
+  for (std::size_t k = 0; k < sequence.size(); ++k) {
+    const DistanceResult w =
+        distance(support_map(bench::kArm), sequence[k], support_map(s.hull), Eigen::Isometry3d::Identity(), {}, warm);
+    const DistanceResult c = s.veer_distance(sequence[k]);
+    EXPECT_EQ(w.status, c.status) << "seed 11 step " << k;
+    EXPECT_NEAR(w.distance, c.distance, 2e-9) << "seed 11 step " << k;
+    const bench::Certificate cert = bench::certify(s.hull, sequence[k], w);
+    EXPECT_LE(cert.upper - cert.lower, 1e-8) << "seed 11 step " << k;
+  }
+}
+
 }  // namespace
 }  // namespace veer::geometry

@@ -135,6 +135,8 @@ struct CylinderStepMemo {
 // when that is strictly closer to the origin: a valid GJK state (points of A ⊖ B whose closest
 // point is v), so the next support call either proves convergence (GJK's own duality gap, nothing
 // is taken on trust) or continues plain GJK from a better v. Returns true when replaced.
+// `sol.count == 0` means the simplex is not solved yet (a warm start): any pair the step finds is
+// then taken, as its simplex is as valid a start as the cached one.
 template <bool kRimIsA, SupportMap A, SupportMap B>
 bool cylinder_step(const Rim& rim, const MinkowskiDifference<A, B>& md, GjkSimplex& s, SimplexSolution& sol,
                    CylinderStepMemo& memo) {
@@ -169,7 +171,7 @@ bool cylinder_step(const Rim& rim, const MinkowskiDifference<A, B>& md, GjkSimpl
     // Start Newton from the angle of the current witness on the rim.
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
     for (int k = 0; k < sol.count; ++k) p += sol.lambda[k] * cyl[sol.index[k]];
-    if (p.x() == 0.0 && p.y() == 0.0) p = cyl[0];
+    if (sol.count == 0 || (p.x() == 0.0 && p.y() == 0.0)) p = cyl[0];
     const RimClosest rc = closest_rim_point(rim.radius, z, q, m, Eigen::Vector2d(p.x(), p.y()));
     p_cyl = rc.p_rim;
     feature = rc.feature;
@@ -179,7 +181,7 @@ bool cylinder_step(const Rim& rim, const MinkowskiDifference<A, B>& md, GjkSimpl
     for (int k = 0; k < m; ++k) w[k] = q[k] - p_cyl;
     feature = closest_point_to_origin(w, m);
   }
-  const double vv = sol.v.squaredNorm();
+  const double vv = sol.count == 0 ? INFINITY : sol.v.squaredNorm();
   if (!(feature.v.squaredNorm() < vv)) return false;
   GjkSimplex next;
   next.n = feature.count;
@@ -207,14 +209,16 @@ bool cylinder_step(const Rim& rim, const MinkowskiDifference<A, B>& md, GjkSimpl
   return true;
 }
 
-// Tries the cylinder step on whichever shape is a cylinder (A first).
+// Tries the cylinder step on whichever shape is a cylinder (A first); true when it replaced the
+// simplex.
 template <SupportMap A, SupportMap B>
-void try_cylinder_step(const A& a, const B& b, const MinkowskiDifference<A, B>& md, GjkSimplex& s, SimplexSolution& sol,
+bool try_cylinder_step(const A& a, const B& b, const MinkowskiDifference<A, B>& md, GjkSimplex& s, SimplexSolution& sol,
                        CylinderStepMemo& memo) {
   if constexpr (HasRim<A>) {
-    if (cylinder_step<true>(a.rim(), md, s, sol, memo)) return;
+    if (cylinder_step<true>(a.rim(), md, s, sol, memo)) return true;
   }
-  if constexpr (HasRim<B>) cylinder_step<false>(b.rim(), md, s, sol, memo);
+  if constexpr (HasRim<B>) return cylinder_step<false>(b.rim(), md, s, sol, memo);
+  return false;
 }
 
 }  // namespace detail
@@ -245,9 +249,13 @@ template <SupportMap A, SupportMap B>
     // Warm start: the stored support pairs are still points of the shapes, so their differences
     // are points of A ⊖ B at the new poses and the reduced simplex is a valid upper bound.
     for (int k = 0; k < cache.count; ++k) s.push(md.rebuild(cache.a[k], cache.b[k]));
-    sol = s.solve(false);
-    s.keep(sol);
-    detail::try_cylinder_step(a, b, md, s, sol, rim_memo);
+    // A pair that moved a little has its closest points on the same features: the cylinder step
+    // (when it applies) solves the cached simplex and moves it to the exact answer at once.
+    sol.count = 0;
+    if (!detail::try_cylinder_step(a, b, md, s, sol, rim_memo)) {
+      sol = s.solve(false);
+      s.keep(sol);
+    }
   } else {
     Eigen::Vector3d d = md.centre_offset();
     if (!(d.squaredNorm() > 0.0)) d = Eigen::Vector3d::UnitX();
