@@ -38,6 +38,35 @@ RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Ve
   bool last = false;
   // The active sub-feature the previous closed-form jump assumed (count 0: none).
   SimplexSolution jumped;
+  auto same_sub_feature = [](const SimplexSolution& x, const SimplexSolution& y) {
+    if (x.count != y.count) return false;
+    for (int k = 0; k < x.count; ++k) {
+      if (x.index[k] != y.index[k]) return false;
+    }
+    return true;
+  };
+  // A whole vertex or triangle is the likely active feature (a warm start's cached simplex is the
+  // previous answer's sub-feature): jump to its closed form at once, the first evaluation checks it.
+  // If the check fails, the search restarts from the caller's start.
+  const Eigen::Vector2d start = u;
+  if (count == 1 && (q[0].x() != 0.0 || q[0].y() != 0.0)) {
+    u = q[0].head<2>().normalized();
+    jumped.count = 1;
+    jumped.index = {0, 0, 0, 0};
+  } else if (count == 3) {
+    // Only when the whole rim lies on one side of the triangle's plane (else the plane cuts the
+    // disc and the interior of the triangle is not what the rim is closest to).
+    Eigen::Vector3d n = (q[1] - q[0]).cross(q[2] - q[0]);
+    const double centre_side = n.dot(Eigen::Vector3d(0.0, 0.0, z) - q[0]);
+    const double reach = radius * n.head<2>().norm();
+    if (std::abs(centre_side) > reach && reach > 0.0) {
+      if (centre_side < 0.0) n = -n;  // towards the rim
+      u = -n.head<2>().normalized();
+      jumped.count = 3;
+      jumped.index = {0, 1, 2, 0};
+    }
+  }
+  bool pre_jumped = jumped.count != 0;
   for (int evaluation = 1; evaluation <= kMaxEvaluations; ++evaluation) {
     const double c = u.x();
     const double s = u.y();
@@ -54,8 +83,13 @@ RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Ve
     best.evaluations = evaluation;
     if (last) break;
     // A closed-form jump is exact when the active sub-feature stayed the one it assumed.
-    if (jumped.count != 0 && jumped.count == f.count && jumped.index == f.index) break;
+    if (jumped.count != 0 && same_sub_feature(jumped, f)) break;
     jumped.count = 0;
+    if (pre_jumped) {
+      pre_jumped = false;
+      u = start;
+      continue;
+    }
     Eigen::Vector2d next;
     if (f.count == 1) {
       // Closest to one vertex: the rim point towards the vertex's projection (closed form).
