@@ -544,8 +544,8 @@ FrameStatus ObstaclePipeline::build_hulls(ObstacleSet& out) {
     const std::span<const VoxelKey> reduced{reduced_.data() + info.first_reduced,
                                             static_cast<std::size_t>(info.reduced_count)};
     try {
-      out.obstacles.push_back({voxel_hull(reduced, params_.resolution_m), info.centroid_W, info.aabb_W,
-                               info.voxel_count, info.reduced_count, info.first_voxel});
+      out.obstacles.push_back({voxel_hull(reduced, params_.resolution_m, nullptr, params_.hull_method), info.centroid_W,
+                               info.aabb_W, info.voxel_count, info.reduced_count, info.first_voxel});
     } catch (const InputError&) {
       out.status = FrameStatus::kHullFallback;
       out.obstacles.push_back({box_polytope(info.aabb_W), info.centroid_W, info.aabb_W, info.voxel_count,

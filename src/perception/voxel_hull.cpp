@@ -144,7 +144,8 @@ int voxel_hull_candidates(std::span<const VoxelKey> voxels, std::vector<Eigen::V
   return kept;
 }
 
-geometry::ConvexPolytope voxel_hull(std::span<const VoxelKey> voxels, double resolution, int* hull_points) {
+geometry::ConvexPolytope voxel_hull(std::span<const VoxelKey> voxels, double resolution, int* hull_points,
+                                    HullMethod method) {
   if (voxels.empty()) throw InputError("voxel hull: no voxels");
   std::vector<Eigen::Vector3d> corners;
   voxel_hull_candidates(voxels, corners);
@@ -153,6 +154,7 @@ geometry::ConvexPolytope voxel_hull(std::span<const VoxelKey> voxels, double res
   // this input (its many coplanar points cost Qhull facet merging) and with the same vertices.
   // The candidates hold every vertex of a solid (at least one whole cube), so they span 3-D; Qhull
   // stays as the fallback should the exact construction ever report an inconsistency.
+  if (method == HullMethod::kQhull) return detail::solid_hull(corners, resolution);
   std::vector<std::array<int, 3>> lattice;
   lattice.reserve(corners.size());
   for (const Eigen::Vector3d& c : corners) {

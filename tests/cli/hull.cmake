@@ -25,6 +25,9 @@ veer_add_cli_test(hull_corrupt ARGS hull ${bad_dir}/corrupt.pcd EXIT 2 OUTPUT "v
 veer_add_cli_test(hull_no_valid_points ARGS hull ${bad_dir}/nan.pcd EXIT 2 OUTPUT "veer: error: .*no valid points")
 veer_add_cli_test(hull_fake_png ARGS hull ${bad_dir}/fake.png EXIT 2 OUTPUT "veer: error: .*not a PNG")
 veer_add_cli_test(hull_missing ARGS hull ${bad_dir}/missing.pcd EXIT 2 OUTPUT "veer: error: .*cannot open")
+veer_add_cli_test(hull_five_people_qhull ARGS hull ${cloud} --resolution 0.05 --hull qhull --min-cluster 20
+                  OUTPUT "inner deletion: fast, hull: qhull")
+veer_add_cli_test(hull_bad_method ARGS hull ${cloud} --hull magic EXIT 2 OUTPUT "veer: error: --hull: 'magic'")
 veer_add_cli_test(hull_bad_inner ARGS hull ${cloud} --inner magic EXIT 2 OUTPUT "veer: error: --inner: 'magic'")
 veer_add_cli_test(hull_bad_crop ARGS hull ${cloud} --crop 1,2,3 EXIT 2 OUTPUT "veer: error: --crop: 3 values, need 6")
 veer_add_cli_test(hull_bad_pose ARGS hull ${cloud} --camera-pose 0,0,0,0,0,0,2 EXIT 2 OUTPUT "veer: error: --camera-pose")

@@ -5,6 +5,7 @@
 #include <octomap/OcTree.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 
 #include "support/synthetic_scene.hpp"
@@ -257,6 +258,22 @@ TEST(ObstaclePipeline, FivePeopleCloudGivesSeveralObstacles) {
     for (const VoxelKey& k : out.voxels_of(o)) ASSERT_TRUE(inside_hull(o.hull_W, voxel_centre(k, 0.05)));
   }
   EXPECT_EQ(voxels + out.counts.noise_voxels, out.counts.voxels);
+
+  // Qhull, as the published method runs it, gives every cluster the same hull vertices as the exact default.
+  params.hull_method = HullMethod::kQhull;
+  ObstaclePipeline with_qhull(params);
+  ObstacleSet q;
+  ASSERT_EQ(with_qhull.process(cloud, Eigen::Isometry3d::Identity(), {}, 0.0, q), FrameStatus::kOk);
+  ASSERT_EQ(q.obstacles.size(), out.obstacles.size());
+  auto sorted_vertices = [](const geometry::ConvexPolytope& hull) {
+    std::vector<std::array<double, 3>> v;
+    for (const Eigen::Vector3d& p : hull.vertices()) v.push_back({p.x(), p.y(), p.z()});
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  for (std::size_t i = 0; i < out.obstacles.size(); ++i) {
+    EXPECT_EQ(sorted_vertices(q.obstacles[i].hull_W), sorted_vertices(out.obstacles[i].hull_W)) << "cluster " << i;
+  }
 }
 
 }  // namespace

@@ -26,6 +26,7 @@ struct HullOptions {
   std::string camera_pose;
   std::string intrinsics;
   std::string inner{"fast"};
+  std::string hull{"exact"};
   int min_cluster{5};
   bool json{false};
 };
@@ -69,6 +70,12 @@ perception::InnerDeletion parse_inner(const std::string& name) {
   throw UsageError("--inner: '" + name + "' is not paper, fast or none");
 }
 
+perception::HullMethod parse_hull(const std::string& name) {
+  if (name == "exact") return perception::HullMethod::kExact;
+  if (name == "qhull") return perception::HullMethod::kQhull;
+  throw UsageError("--hull: '" + name + "' is not exact or qhull");
+}
+
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -79,6 +86,7 @@ void run_hull(const HullOptions& o) {
   perception::PipelineParams params;
   params.resolution_m = o.resolution;
   params.inner_deletion = parse_inner(o.inner);
+  params.hull_method = parse_hull(o.hull);
   params.min_cluster_voxels = o.min_cluster;
   if (o.crop.empty()) {
     // No crop asked for: a box as large as the octree's key range allows at this resolution.
@@ -127,6 +135,7 @@ void run_hull(const HullOptions& o) {
     j["status"] = perception::frame_status_name(out.status);
     j["resolution_m"] = out.resolution_m;
     j["inner_deletion"] = o.inner;
+    j["hull_method"] = o.hull;
     j["points_in"] = c.points_in;
     j["valid_points"] = c.valid;
     j["invalid_points"] = c.invalid;
@@ -157,8 +166,10 @@ void run_hull(const HullOptions& o) {
   }
   std::printf("%s: %ld points in, %ld valid (%ld invalid, %ld out of range), %ld cropped, %ld obstacle points\n",
               o.input.c_str(), c.points_in, c.valid, c.invalid, c.out_of_range, c.cropped, c.obstacle_points);
-  std::printf("%ld voxels at %.3f m, %zu clusters (%ld noise clusters, %ld voxels, dropped), inner deletion: %s\n",
-              c.voxels, out.resolution_m, out.obstacles.size(), c.noise_clusters, c.noise_voxels, o.inner.c_str());
+  std::printf(
+      "%ld voxels at %.3f m, %zu clusters (%ld noise clusters, %ld voxels, dropped), inner deletion: %s, hull: %s\n",
+      c.voxels, out.resolution_m, out.obstacles.size(), c.noise_clusters, c.noise_voxels, o.inner.c_str(),
+      o.hull.c_str());
   std::printf("%-8s %8s %14s %9s %7s %12s\n", "cluster", "voxels", "after_deletion", "vertices", "faces", "volume_m3");
   for (std::size_t i = 0; i < out.obstacles.size(); ++i) {
     const auto& ob = out.obstacles[i];
@@ -184,6 +195,7 @@ void register_hull(CLI::App& app, Context& /*context*/) {
   cmd->add_option("--camera-pose", o->camera_pose, "Sensor pose in the world x,y,z,qx,qy,qz,qw (default identity)");
   cmd->add_option("--intrinsics", o->intrinsics, "Depth images: fx,fy,cx,cy in pixels (default Kinect V2)");
   cmd->add_option("--inner", o->inner, "Inner-voxel deletion: paper, fast or none (default fast)");
+  cmd->add_option("--hull", o->hull, "Hull of each cluster: exact (integer QuickHull) or qhull (default exact)");
   cmd->add_option("--min-cluster", o->min_cluster, "Clusters with fewer voxels are noise (default 5)");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o] { run_hull(*o); });

@@ -14,6 +14,7 @@
 #include "veer/perception/obstacle_set.hpp"
 #include "veer/perception/point_cloud.hpp"
 #include "veer/perception/voxel_clustering.hpp"
+#include "veer/perception/voxel_hull.hpp"
 
 namespace veer::perception {
 
@@ -28,6 +29,7 @@ struct PipelineParams {
   Eigen::AlignedBox3d crop_W{Eigen::Vector3d(-2.0, -2.0, -0.5), Eigen::Vector3d(2.0, 2.0, 2.5)};
   int min_cluster_voxels{5};                           ///< clusters with fewer voxels are dropped as noise
   InnerDeletion inner_deletion{InnerDeletion::kFast};  ///< method run before QuickHull
+  HullMethod hull_method{HullMethod::kExact};          ///< how each cluster's hull is computed
   double self_padding_m{0.03};    ///< robot link shapes are inflated by this before removing points
   double static_padding_m{0.02};  ///< known static shapes are inflated by this
   int static_dilation_voxels{1};  ///< learned static voxels are grown by this many voxels (depth noise)

@@ -16,8 +16,14 @@ namespace veer::perception {
 /// and its vertices are exactly the extreme corners. Always a solid (a single voxel gives its
 /// cube), so line- and plane-shaped clusters are handled. `hull_points`, when given, receives the
 /// number of points given to QuickHull. Throws veer::InputError on empty input.
+/// How voxel_hull() computes the hull of the candidate corners; both give the same vertices (tested).
+enum class HullMethod {
+  kExact,  ///< QuickHull in exact integer arithmetic on the lattice corners (no facet merging; default)
+  kQhull,  ///< Qhull (libqhull_r, 'Qt'), as the published method does
+};
+
 [[nodiscard]] geometry::ConvexPolytope voxel_hull(std::span<const VoxelKey> voxels, double resolution,
-                                                  int* hull_points = nullptr);
+                                                  int* hull_points = nullptr, HullMethod method = HullMethod::kExact);
 
 /// The voxel corners (voxel units: the cube of key k spans [k - 32768, k - 32767] per axis) that
 /// can be vertices of the hull of all cube corners, into `corners` (cleared first; unique, sorted
