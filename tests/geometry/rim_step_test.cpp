@@ -24,30 +24,38 @@ double feature_distance(const Vector3d& p, const Points& q, int count) {
   return test::point_triangle_distance(p, q[0], q[1], q[2]);
 }
 
-// Smallest distance from the rim circle to the feature: a scan of 20000 angles, then a ternary
-// search within the best cell (the function is smooth there).
-double brute_rim_distance(double r, double z, const Points& q, int count) {
-  auto at = [&](double t) { return feature_distance({r * std::cos(t), r * std::sin(t), z}, q, count); };
-  constexpr int kSteps = 20000;
-  const double cell = 2.0 * std::numbers::pi / kSteps;
+// Smallest value of a function of an angle that is smooth near its minimum: a scan of `steps`
+// angles, then `refinements` ternary-search steps within the best cell.
+template <typename F>
+double min_over_angle(F&& f, int steps, int refinements) {
+  const double cell = 2.0 * std::numbers::pi / steps;
   int best = 0;
   double best_d = INFINITY;
-  for (int k = 0; k < kSteps; ++k) {
-    const double d = at(k * cell);
+  for (int k = 0; k < steps; ++k) {
+    const double d = f(k * cell);
     if (d < best_d) best_d = d, best = k;
   }
   double lo = (best - 1) * cell;
   double hi = (best + 1) * cell;
-  for (int k = 0; k < 100; ++k) {
+  for (int k = 0; k < refinements; ++k) {
     const double m1 = lo + (hi - lo) / 3.0;
     const double m2 = hi - (hi - lo) / 3.0;
-    if (at(m1) < at(m2)) {
+    if (f(m1) < f(m2)) {
       hi = m2;
     } else {
       lo = m1;
     }
   }
-  return std::min(best_d, at(0.5 * (lo + hi)));
+  return std::min(best_d, f(0.5 * (lo + hi)));
+}
+
+// Smallest distance from the rim circle to the feature: 20000 angles, then a ternary search.
+double brute_rim_distance(double r, double z, const Points& q, int count) {
+  return min_over_angle(
+      [&](double t) {
+        return feature_distance({r * std::cos(t), r * std::sin(t), z}, q, count);
+      },
+      20000, 100);
 }
 
 // A vertex, edge or triangle beyond the cylinder: `count` points whose projection on a random
@@ -128,30 +136,9 @@ double side_line_distance(double r, double h, const Points& q, int count, double
   return at(0.5 * (lo + hi));
 }
 
-// Smallest distance from the lateral surface to the feature: 2000 angles, then a ternary search
-// within the best cell.
+// Smallest distance from the lateral surface to the feature: 2000 angles, then a ternary search.
 double brute_side_distance(double r, double h, const Points& q, int count) {
-  auto along = [&](double t) { return side_line_distance(r, h, q, count, t); };
-  constexpr int kSteps = 2000;
-  const double cell = 2.0 * std::numbers::pi / kSteps;
-  int best = 0;
-  double best_d = INFINITY;
-  for (int k = 0; k < kSteps; ++k) {
-    const double d = along(k * cell);
-    if (d < best_d) best_d = d, best = k;
-  }
-  double lo = (best - 1) * cell;
-  double hi = (best + 1) * cell;
-  for (int k = 0; k < 60; ++k) {
-    const double m1 = lo + (hi - lo) / 3.0;
-    const double m2 = hi - (hi - lo) / 3.0;
-    if (along(m1) < along(m2)) {
-      hi = m2;
-    } else {
-      lo = m1;
-    }
-  }
-  return std::min(best_d, along(0.5 * (lo + hi)));
+  return min_over_angle([&](double t) { return side_line_distance(r, h, q, count, t); }, 2000, 60);
 }
 
 TEST(ClosestSidePoint, MatchesDenseLateralScan) {
