@@ -144,12 +144,32 @@ void paper_pipeline(const Input& in, bool raycast) {
 // ---------------------------------------------------------------------------------------------
 // Benchmarks
 
-void set_stage_counters(benchmark::State& state, const ObstacleSet& out) {
-  state.counters["filter_ms"] = 1e3 * out.timings.filter_s;
-  state.counters["voxelize_ms"] = 1e3 * out.timings.voxelize_s;
-  state.counters["cluster_ms"] = 1e3 * out.timings.cluster_s;
-  state.counters["deletion_ms"] = 1e3 * out.timings.inner_deletion_s;
-  state.counters["hull_ms"] = 1e3 * out.timings.hull_s;
+// Per-stage wall-clock times summed over the iterations (their means become the columns) and the
+// counts of the last frame.
+struct StageSums {
+  double filter_s{0.0};
+  double voxelize_s{0.0};
+  double cluster_s{0.0};
+  double deletion_s{0.0};
+  double hull_s{0.0};
+  long frames{0};
+  void add(const ObstacleSet& out) {
+    filter_s += out.timings.filter_s;
+    voxelize_s += out.timings.voxelize_s;
+    cluster_s += out.timings.cluster_s;
+    deletion_s += out.timings.inner_deletion_s;
+    hull_s += out.timings.hull_s;
+    ++frames;
+  }
+};
+
+void set_stage_counters(benchmark::State& state, const StageSums& sums, const ObstacleSet& out) {
+  const double per_frame_ms = sums.frames > 0 ? 1e3 / static_cast<double>(sums.frames) : 0.0;
+  state.counters["filter_ms"] = per_frame_ms * sums.filter_s;
+  state.counters["voxelize_ms"] = per_frame_ms * sums.voxelize_s;
+  state.counters["cluster_ms"] = per_frame_ms * sums.cluster_s;
+  state.counters["deletion_ms"] = per_frame_ms * sums.deletion_s;
+  state.counters["hull_ms"] = per_frame_ms * sums.hull_s;
   state.counters["obstacle_points"] = static_cast<double>(out.counts.obstacle_points);
   state.counters["voxels"] = static_cast<double>(out.counts.voxels);
   state.counters["clusters"] = static_cast<double>(out.obstacles.size());
@@ -161,8 +181,12 @@ void frame_veer(benchmark::State& state, std::string name, double res) {
   const Input& in = input(name, res);
   ObstaclePipeline pipeline = make_pipeline(in, InnerDeletion::kFast);
   ObstacleSet out;
-  for (auto _ : state) benchmark::DoNotOptimize(run_veer(pipeline, in, out));
-  set_stage_counters(state, out);
+  StageSums sums;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(run_veer(pipeline, in, out));
+    sums.add(out);
+  }
+  set_stage_counters(state, sums, out);
 }
 
 // Filtered obstacle points to hulls: veer vs the paper's pipeline vs ray casting vs PCL.
@@ -173,8 +197,12 @@ void points_veer(benchmark::State& state, std::string name, double res) {
   ObstaclePipeline pipeline(p);
   const perception::PointCloud cloud{in.obstacle_points, static_cast<int>(in.obstacle_points.size()), 1};
   ObstacleSet out;
-  for (auto _ : state) benchmark::DoNotOptimize(pipeline.process(cloud, Eigen::Isometry3d::Identity(), {}, 0.0, out));
-  set_stage_counters(state, out);
+  StageSums sums;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(pipeline.process(cloud, Eigen::Isometry3d::Identity(), {}, 0.0, out));
+    sums.add(out);
+  }
+  set_stage_counters(state, sums, out);
 }
 
 void points_paper(benchmark::State& state, std::string name, double res) {

@@ -60,6 +60,18 @@ ObstaclePipeline::ObstaclePipeline(const PipelineParams& params)
     : params_(params), voxel_index_(std::make_unique<detail::VoxelHashSet>()) {
   params_.validate();
   inverse_resolution_ = 1.0 / params_.resolution_m;
+  // A point p kept by the crop test has lo <= p <= hi per axis, so its key component
+  // floor(p / r) + offset, computed by voxel_key as floor(p * (1 / r)) (rounded products are
+  // monotone), lies between those of lo and hi computed the same way.
+  std::size_t cells = 1;
+  for (int a = 0; a < 3; ++a) {
+    auto key_of = [&](double c) { return static_cast<int>(std::floor(inverse_resolution_ * c)) + kVoxelKeyOffset; };
+    crop_key_min_[a] = key_of(params_.crop_W.min()[a]);
+    crop_key_dims_[a] = static_cast<std::size_t>(key_of(params_.crop_W.max()[a]) - crop_key_min_[a] + 1);
+    cells *= crop_key_dims_[a];
+  }
+  // Up to 8 MB; a larger crop box (fine resolution, big cell) keeps the hash set.
+  if (cells <= (std::size_t{1} << 26)) voxel_seen_.assign((cells + 63) / 64, 0);
 }
 
 ObstaclePipeline::~ObstaclePipeline() = default;
@@ -449,6 +461,41 @@ FrameStatus ObstaclePipeline::prepare(const PointCloud& cloud, const Eigen::Isom
   return finish_prepare(out);
 }
 
+bool ObstaclePipeline::voxelize_dense() {
+  if (voxel_seen_.empty()) return false;
+  const std::size_t nx = crop_key_dims_[0];
+  const std::size_t ny = crop_key_dims_[1];
+  const std::size_t nz = crop_key_dims_[2];
+  auto clear_seen = [&] {
+    for (const VoxelKey& k : voxels_) {
+      const std::size_t b = ((static_cast<std::size_t>(k.x - crop_key_min_[0]) * ny) + (k.y - crop_key_min_[1])) * nz +
+                            static_cast<std::size_t>(k.z - crop_key_min_[2]);
+      voxel_seen_[b >> 6] = 0;
+    }
+  };
+  for (const VoxelKey& k : point_keys_) {
+    // Unsigned: a component below the box wraps to a large value.
+    const std::size_t x = static_cast<std::size_t>(k.x - crop_key_min_[0]);
+    const std::size_t y = static_cast<std::size_t>(k.y - crop_key_min_[1]);
+    const std::size_t z = static_cast<std::size_t>(k.z - crop_key_min_[2]);
+    if (x >= nx || y >= ny || z >= nz) {
+      // Not expected (see the constructor); the hash set takes any key.
+      clear_seen();
+      voxels_.clear();
+      return false;
+    }
+    const std::size_t b = (x * ny + y) * nz + z;
+    const std::uint64_t bit = std::uint64_t{1} << (b & 63);
+    std::uint64_t& word = voxel_seen_[b >> 6];
+    if ((word & bit) != 0) continue;
+    word |= bit;
+    voxels_.push_back(k);
+  }
+  // All clear again for the next frame: only the words of this frame's voxels were touched.
+  clear_seen();
+  return true;
+}
+
 FrameStatus ObstaclePipeline::finish_prepare(ObstacleSet& out) {
   FrameCounts& c = out.counts;
   StageTimings& t = out.timings;
@@ -458,20 +505,23 @@ FrameStatus ObstaclePipeline::finish_prepare(ObstacleSet& out) {
   if (c.valid == 0) return out.status = FrameStatus::kNoValidPoints;
 
   // Voxels: unique keys in order of first hit.
-  voxel_index_->clear();
-  voxel_index_->reserve(point_keys_.size());
-  // Neighbouring pixels often fall into one voxel: a repeat of the previous key is skipped before
-  // the hash look-up (the order of first hits is unchanged).
-  std::uint64_t previous = ~std::uint64_t{0};
-  for (const VoxelKey& k : point_keys_) {
-    const std::uint64_t p = k.packed();
-    if (p == previous) continue;
-    previous = p;
-    bool inserted = false;
-    voxel_index_->insert(p, inserted);
-  }
   voxels_.clear();
-  for (std::uint64_t p : voxel_index_->keys()) voxels_.push_back(VoxelKey::unpack(p));
+  if (!voxelize_dense()) {
+    voxel_index_->clear();
+    voxel_index_->reserve(point_keys_.size());
+    // Neighbouring pixels often fall into one voxel: a repeat of the previous key is skipped
+    // before the hash look-up (the order of first hits is unchanged).
+    std::uint64_t previous = ~std::uint64_t{0};
+    for (const VoxelKey& k : point_keys_) {
+      const std::uint64_t p = k.packed();
+      if (p == previous) continue;
+      previous = p;
+      bool inserted = false;
+      voxel_index_->insert(p, inserted);
+    }
+    voxels_.clear();
+    for (std::uint64_t p : voxel_index_->keys()) voxels_.push_back(VoxelKey::unpack(p));
+  }
   c.voxels = static_cast<long>(voxels_.size());
   double next = now_s();
   t.voxelize_s = next - mark;

@@ -1,6 +1,7 @@
 #include "veer/perception/voxel_clustering.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 
@@ -66,20 +67,35 @@ void VoxelClustering::run_columns(std::span<const VoxelKey> voxels, int x0, int 
   for (std::size_t c = 2; c < cells + 2; ++c) column_start_[c] += column_start_[c - 1];
   for (int i : by_z_) column_voxels_[column_start_[cell(voxels[i]) + 1]++] = i;
   // Occupancy bitmap over the padded box, cleared bit by bit as voxels are reached: a neighbour
-  // test is one bit test, and only a newly reached voxel needs its index, found by bisecting its
-  // column (by z) once. Breadth-first search; neighbours in the order (dx, dy, dz) ascending, as
-  // the hashed search.
+  // test is one bit test, and only a newly reached voxel needs its index: its rank in its column
+  // (by z), counted in a second, unchanging copy of the bitmap. Breadth-first search; neighbours
+  // in the order (dx, dy, dz) ascending, as the hashed search.
   const std::size_t nz = static_cast<std::size_t>(z1 - z0 + 3);
   auto bit = [&](const VoxelKey& k) { return cell(k) * nz + static_cast<std::size_t>(k.z - z0 + 1); };
-  occupied_.assign((cells * nz + 63) / 64, 0);
+  // Both bitmaps are all clear between runs (every voxel is reached, and the copy is cleared word
+  // by word at the end), whatever box they last covered: growing them is all they need.
+  const std::size_t words = (cells * nz + 63) / 64 + 1;
+  if (occupied_.size() < words) {
+    occupied_.resize(words, 0);
+    present_.resize(words, 0);
+  }
   for (const VoxelKey& k : voxels) {
     const std::size_t b = bit(k);
     occupied_[b >> 6] |= std::uint64_t{1} << (b & 63);
+    present_[b >> 6] |= std::uint64_t{1} << (b & 63);
   }
-  auto find = [&](std::size_t c, int z) {
-    const int* p = column_voxels_.data() + column_start_[c];
-    const int* end = column_voxels_.data() + column_start_[c + 1];
-    return *std::lower_bound(p, end, z, [&](int j, int zz) { return voxels[j].z < zz; });
+  // Index of the voxel at bit b of column c: the column's voxels below it are the set bits of
+  // [c nz, b).
+  auto find = [&](std::size_t c, std::size_t b) {
+    const std::size_t first = c * nz;
+    std::size_t w = first >> 6;
+    const std::size_t last = b >> 6;
+    const std::uint64_t below = (std::uint64_t{1} << (b & 63)) - 1;
+    std::uint64_t word = present_[w] & ~((std::uint64_t{1} << (first & 63)) - 1);
+    int rank = 0;
+    for (; w < last; word = present_[++w]) rank += std::popcount(word);
+    rank += std::popcount(word & below);
+    return column_voxels_[static_cast<std::size_t>(column_start_[c]) + static_cast<std::size_t>(rank)];
   };
   const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(ny);
   const std::ptrdiff_t plane = static_cast<std::ptrdiff_t>(ny * nz);
@@ -95,28 +111,38 @@ void VoxelClustering::run_columns(std::span<const VoxelKey> voxels, int x0, int 
       const VoxelKey k = voxels[order_[head++]];
       const std::ptrdiff_t centre = static_cast<std::ptrdiff_t>(bit(k));
       const std::ptrdiff_t centre_cell = static_cast<std::ptrdiff_t>(cell(k));
+      // The 27 bits of the neighbourhood gathered into one mask, bit (dx + 1) 9 + (dy + 1) 3 +
+      // (dz + 1), three per column (most columns have none set), with no branch on the bitmap's
+      // contents; its set bits, lowest first, are the neighbours in the order (dx, dy, dz)
+      // ascending, as the hashed search visits them.
+      std::uint32_t mask = 0;
       for (std::ptrdiff_t dx = -1; dx <= 1; ++dx) {
         for (std::ptrdiff_t dy = -1; dy <= 1; ++dy) {
-          // The three bits dz = -1, 0, 1 of this column at once (most columns have none set).
           const std::size_t first = static_cast<std::size_t>(centre + dx * plane + dy * column - 1);
           const std::size_t word = first >> 6;
           const unsigned shift = static_cast<unsigned>(first & 63);
-          std::uint64_t window = occupied_[word] >> shift;
-          if (shift > 61) window |= occupied_[word + 1] << (64 - shift);
-          window &= 7;
-          for (int dz = 0; window != 0; ++dz, window >>= 1) {
-            if ((window & 1) == 0) continue;
-            const std::size_t b = first + static_cast<std::size_t>(dz);
-            occupied_[b >> 6] &= ~(std::uint64_t{1} << (b & 63));
-            const int j = find(static_cast<std::size_t>(centre_cell + dx * row + dy), k.z + dz - 1);
-            visited_[j] = 1;
-            order_.push_back(j);
-          }
+          // Both words: the padding row at the end of the bitmap keeps word + 1 in range; shifting
+          // by 64 is avoided by splitting it in two.
+          const std::uint64_t window = (occupied_[word] >> shift) | ((occupied_[word + 1] << 1) << (63 - shift));
+          mask |= static_cast<std::uint32_t>(window & 7) << (3 * (3 * (dx + 1) + (dy + 1)));
         }
+      }
+      while (mask != 0) {
+        const int n = std::countr_zero(mask);
+        mask &= mask - 1;
+        const std::ptrdiff_t dx = n / 9 - 1;
+        const std::ptrdiff_t dy = (n / 3) % 3 - 1;
+        const int dz = n % 3 - 1;
+        const std::size_t b = static_cast<std::size_t>(centre + dx * plane + dy * column + dz);
+        occupied_[b >> 6] &= ~(std::uint64_t{1} << (b & 63));
+        const int j = find(static_cast<std::size_t>(centre_cell + dx * row + dy), b);
+        visited_[j] = 1;
+        order_.push_back(j);
       }
     }
     offsets_.push_back(static_cast<int>(order_.size()));
   }
+  for (const VoxelKey& k : voxels) present_[bit(k) >> 6] = 0;
 }
 
 void VoxelClustering::run_hashed(std::span<const VoxelKey> voxels) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "lattice_hull.hpp"
 #include "qhull_hull.hpp"
 #include "veer/error.hpp"
+#include "voxel_hull_candidates.hpp"
 
 namespace veer::perception {
 namespace {
@@ -102,14 +104,81 @@ void mark_plane_vertices(std::vector<std::uint64_t>& keys, std::uint64_t bit, st
   }
 }
 
+// Dense variant of mark_line_extremes for all three axes, for a voxel set whose bounding box
+// starts at `lo` with sides `dims`: per line, the least and greatest component on a 2-D grid of
+// the line's other two components. Same marks (the voxels are unique, so the lowest of a line is
+// the one at its least component).
+void mark_line_extremes_dense(std::span<const VoxelKey> voxels, const int lo[3], const int dims[3],
+                              std::vector<std::uint16_t>& least, std::vector<std::uint16_t>& greatest,
+                              std::vector<std::uint8_t>& marks) {
+  for (int a = 0; a < 3; ++a) {
+    const int b = (a + 1) % 3;
+    const int c = (a + 2) % 3;
+    const std::size_t cells = static_cast<std::size_t>(dims[b]) * static_cast<std::size_t>(dims[c]);
+    least.assign(cells, 0xffff);
+    greatest.assign(cells, 0);
+    auto cell = [&](const VoxelKey& k) {
+      return static_cast<std::size_t>(component(k, b) - lo[b]) * static_cast<std::size_t>(dims[c]) +
+             static_cast<std::size_t>(component(k, c) - lo[c]);
+    };
+    for (const VoxelKey& k : voxels) {
+      const std::size_t i = cell(k);
+      const auto v = static_cast<std::uint16_t>(component(k, a));
+      least[i] = std::min(least[i], v);
+      greatest[i] = std::max(greatest[i], v);
+    }
+    for (std::size_t i = 0; i < voxels.size(); ++i) {
+      const std::size_t j = cell(voxels[i]);
+      const int v = component(voxels[i], a);
+      if (v == least[j]) marks[i] |= std::uint8_t(1u << (2 * a));
+      if (v == greatest[j]) marks[i] |= std::uint8_t(2u << (2 * a));
+    }
+  }
+}
+
 }  // namespace
 
-int voxel_hull_candidates(std::span<const VoxelKey> voxels, std::vector<Eigen::Vector3d>& corners) {
+namespace detail {
+
+int voxel_hull_candidates(std::span<const VoxelKey> voxels, std::vector<Eigen::Vector3d>& corners,
+                          CandidateSearch search) {
   corners.clear();
-  std::vector<std::pair<std::uint64_t, int>> order;
-  order.reserve(voxels.size());
+  if (voxels.empty()) return 0;
+  int lo[3] = {0xffff, 0xffff, 0xffff};
+  int hi[3] = {0, 0, 0};
+  for (const VoxelKey& k : voxels) {
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], component(k, a));
+      hi[a] = std::max(hi[a], component(k, a));
+    }
+  }
+  const int dims[3] = {hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1};
+  // Corners span one more than the voxels along each axis.
+  const std::size_t corner_cells = static_cast<std::size_t>(dims[0] + 1) * static_cast<std::size_t>(dims[1] + 1) *
+                                   static_cast<std::size_t>(dims[2] + 1);
+  if (search == CandidateSearch::kAuto) {
+    // Grids (line extremes) and a bitmap (corners) over the bounding box when that box is small
+    // next to the voxel count, as it is for a cluster of surface voxels; sorting otherwise.
+    const std::size_t n = voxels.size();
+    search = corner_cells <= 256 * n + (std::size_t{1} << 16) ? CandidateSearch::kDense : CandidateSearch::kSorted;
+  }
+  const bool dense = search == CandidateSearch::kDense;
   std::vector<std::uint8_t> marks(voxels.size(), 0);
-  for (int a = 0; a < 3; ++a) mark_line_extremes(voxels, a, order, marks);
+  if (dense) {
+    std::vector<std::uint16_t> least;
+    std::vector<std::uint16_t> greatest;
+    mark_line_extremes_dense(voxels, lo, dims, least, greatest, marks);
+  } else {
+    std::vector<std::pair<std::uint64_t, int>> order;
+    order.reserve(voxels.size());
+    for (int a = 0; a < 3; ++a) mark_line_extremes(voxels, a, order, marks);
+  }
+  // Dense: a bitmap of the candidate corners, bit ((z nx) + x) ny + y relative to the box, so that
+  // reading its set bits in order gives them sorted by (z, x, y), the order of keys packed for
+  // axis 2.
+  const std::size_t cx = static_cast<std::size_t>(dims[0] + 1);
+  const std::size_t cy = static_cast<std::size_t>(dims[1] + 1);
+  std::vector<std::uint64_t> bitmap(dense ? (corner_cells + 63) / 64 : 0, 0);
   // A corner can be a hull vertex only if its voxel is the extreme of its line on the corner's
   // side along every axis: otherwise the same corner of the next voxel of that line, or the
   // opposite corner of the same voxel, lies farther out in every direction that selects it.
@@ -120,16 +189,37 @@ int voxel_hull_candidates(std::span<const VoxelKey> voxels, std::vector<Eigen::V
     if ((m & 0x03) == 0 || (m & 0x0c) == 0 || (m & 0x30) == 0) continue;
     ++kept;
     const VoxelKey& k = voxels[i];
-    const Corner lo{k.x - kVoxelKeyOffset, k.y - kVoxelKeyOffset, k.z - kVoxelKeyOffset};
     for (int s = 0; s < 8; ++s) {
       bool allowed = true;
       for (int a = 0; a < 3 && allowed; ++a) allowed = ((m >> (2 * a)) & (((s >> a) & 1) != 0 ? 2 : 1)) != 0;
-      if (allowed) keys.push_back(pack({lo[0] + (s & 1), lo[1] + ((s >> 1) & 1), lo[2] + ((s >> 2) & 1)}, 2, 0));
+      if (!allowed) continue;
+      const int x = k.x + (s & 1);
+      const int y = k.y + ((s >> 1) & 1);
+      const int z = k.z + ((s >> 2) & 1);
+      if (dense) {
+        const std::size_t b = (static_cast<std::size_t>(z - lo[2]) * cx + static_cast<std::size_t>(x - lo[0])) * cy +
+                              static_cast<std::size_t>(y - lo[1]);
+        bitmap[b >> 6] |= std::uint64_t{1} << (b & 63);
+      } else {
+        keys.push_back(pack({x - kVoxelKeyOffset, y - kVoxelKeyOffset, z - kVoxelKeyOffset}, 2, 0));
+      }
     }
   }
-  // Neighbouring voxels share corners.
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  if (dense) {
+    for (std::size_t w = 0; w < bitmap.size(); ++w) {
+      for (std::uint64_t bits = bitmap[w]; bits != 0; bits &= bits - 1) {
+        const std::size_t b = 64 * w + static_cast<std::size_t>(std::countr_zero(bits));
+        const int y = static_cast<int>(b % cy) + lo[1];
+        const int x = static_cast<int>((b / cy) % cx) + lo[0];
+        const int z = static_cast<int>(b / (cy * cx)) + lo[2];
+        keys.push_back(pack({x - kVoxelKeyOffset, y - kVoxelKeyOffset, z - kVoxelKeyOffset}, 2, 0));
+      }
+    }
+  } else {
+    // Neighbouring voxels share corners.
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  }
   // A hull vertex is an extreme point of every subset that holds it, so in particular a vertex of
   // the 2-D hull of the candidates in its plane normal to z. (The same test in the x and y planes
   // removes fewer corners than its two more sorts cost the exact hull that follows: measured on
@@ -142,6 +232,12 @@ int voxel_hull_candidates(std::span<const VoxelKey> voxels, std::vector<Eigen::V
     corners.emplace_back(p[0], p[1], p[2]);
   }
   return kept;
+}
+
+}  // namespace detail
+
+int voxel_hull_candidates(std::span<const VoxelKey> voxels, std::vector<Eigen::Vector3d>& corners) {
+  return detail::voxel_hull_candidates(voxels, corners, detail::CandidateSearch::kAuto);
 }
 
 geometry::ConvexPolytope voxel_hull(std::span<const VoxelKey> voxels, double resolution, int* hull_points,

@@ -140,6 +140,42 @@ TEST(ObstaclePipeline, TwoArmsStayTwoObstaclesAndMethodsAgree) {
   }
 }
 
+// Voxels are found on a bitmap over the crop box when it is small enough, with a hash set
+// otherwise: the same points (a frame's obstacle points) through both give the same voxels in the
+// same order, so the same clusters and hulls.
+TEST(ObstaclePipeline, CropBoxBitmapAndHashSetGiveTheSameVoxels) {
+  const Frame f = make_frame(test::Body::kUpperBody);
+  ObstaclePipeline filter(cell_params(0.01));
+  filter.learn_static(f.empty, f.camera, f.scene.X_WC);
+  ObstacleSet filtered;
+  ASSERT_EQ(filter.process(f.image, f.camera, f.scene.X_WC, f.scene.robot, 0.0, filtered), FrameStatus::kOk);
+  const std::vector<Eigen::Vector3f> points(filter.obstacle_points().begin(), filter.obstacle_points().end());
+  ASSERT_GT(points.size(), 1000u);
+  const PointCloud cloud{points, static_cast<int>(points.size()), 1};
+  PipelineParams small = cell_params(0.01);
+  small.cloud_min_range_m = 0.0;
+  PipelineParams huge = small;
+  huge.crop_W = Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-300.0), Eigen::Vector3d::Constant(300.0));
+  ObstacleSet a;
+  ObstacleSet b;
+  ObstaclePipeline dense(small);
+  ObstaclePipeline hashed(huge);
+  for (int frame = 0; frame < 2; ++frame) {  // the bitmap is clear again for the next frame
+    ASSERT_EQ(dense.process(cloud, Eigen::Isometry3d::Identity(), {}, 0.0, a), FrameStatus::kOk);
+    ASSERT_EQ(hashed.process(cloud, Eigen::Isometry3d::Identity(), {}, 0.0, b), FrameStatus::kOk);
+    EXPECT_EQ(a.counts.obstacle_points, static_cast<long>(points.size()));
+    EXPECT_EQ(a.counts.voxels, b.counts.voxels);
+    EXPECT_EQ(a.voxels, b.voxels);
+    ASSERT_EQ(a.obstacles.size(), b.obstacles.size());
+    for (std::size_t k = 0; k < a.obstacles.size(); ++k) {
+      const auto va = a.obstacles[k].hull_W.vertices();
+      const auto vb = b.obstacles[k].hull_W.vertices();
+      ASSERT_EQ(va.size(), vb.size());
+      for (std::size_t i = 0; i < va.size(); ++i) EXPECT_EQ(va[i], vb[i]);
+    }
+  }
+}
+
 // Frames from the pose the static scene was learned at settle most pixels by their depth value
 // alone (out of range, cropped, known background). A second pipeline whose known-background pixels belong to another
 // pose (learned from an image without a single valid pixel, so its static map is the same) takes the full path for

@@ -63,6 +63,42 @@ TEST(VoxelClustering, MatchesBruteForceComponents) {
 
 // A far-away voxel makes the bounding box too large for the dense grid, so the same voxels go
 // through the hashed search: both searches give the same components in the same order.
+// Columns far longer than a bitmap word (a voxel's index is its rank in its column, counted over
+// several words), with gaps, and one workspace reused on boxes of different sizes (its bitmaps
+// must be clear again after every run): the same components in the same order as the hashed search.
+TEST(VoxelClustering, TallColumnsAndReusedWorkspaceAgreeWithHashed) {
+  VoxelClustering dense;
+  VoxelClustering hashed;
+  for (unsigned seed = 21; seed <= 32; ++seed) {
+    std::mt19937 rng(seed);
+    std::vector<VoxelKey> voxels;
+    const int spread = 4 + static_cast<int>(seed % 4) * 10;
+    std::uniform_int_distribution<int> xy(32768 - spread, 32768 + spread);
+    std::uniform_int_distribution<int> length(1, 320);
+    for (int line = 0; line < 12; ++line) {
+      const int x = xy(rng);
+      const int y = xy(rng);
+      const int z0 = 32600 + static_cast<int>(rng() % 100);
+      const int n = length(rng);
+      for (int z = z0; z < z0 + n; ++z) {
+        if (rng() % 7 != 0) voxels.push_back({std::uint16_t(x), std::uint16_t(y), std::uint16_t(z)});
+      }
+    }
+    std::sort(voxels.begin(), voxels.end());
+    voxels.erase(std::unique(voxels.begin(), voxels.end()), voxels.end());
+    std::shuffle(voxels.begin(), voxels.end(), rng);
+    dense.run(voxels);
+    voxels.push_back({65000, 65000, 65000});
+    hashed.run(voxels);
+    ASSERT_EQ(hashed.cluster_count(), dense.cluster_count() + 1) << "seed " << seed;
+    for (int k = 0; k < dense.cluster_count(); ++k) {
+      const auto a = dense.cluster(k);
+      const auto b = hashed.cluster(k);
+      ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << "seed " << seed << " cluster " << k;
+    }
+  }
+}
+
 TEST(VoxelClustering, DenseAndHashedSearchesAgree) {
   VoxelClustering dense;
   VoxelClustering hashed;

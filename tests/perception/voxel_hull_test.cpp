@@ -13,6 +13,7 @@
 
 #include "veer/perception/convex_hull.hpp"
 #include "veer/perception/inner_voxel_deletion.hpp"
+#include "voxel_hull_candidates.hpp"
 #include "voxel_test_support.hpp"
 
 namespace veer::perception {
@@ -117,6 +118,44 @@ TEST(VoxelHull, EqualsTheHullOfAllCubeCorners) {
     ASSERT_EQ(a.size(), b.size()) << "seed " << seed;
     for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(kRes * a[i], b[i]) << "seed " << seed;
     EXPECT_NEAR(hull.volume(), kRes * kRes * kRes * reference.volume(), 1e-15) << "seed " << seed;
+    expect_contains_every_cube(hull, voxels, seed);
+  }
+}
+
+// The two candidate searches (grids and a bitmap over the bounding box, or sorting) give the same
+// corners in the same order, on blobs and on sparse sets spread wide enough that the automatic
+// choice sorts; and the sorted search's hull is the all-corner hull there too.
+TEST(VoxelHull, DenseAndSortedCandidateSearchesAgree) {
+  for (unsigned seed = 41; seed <= 64; ++seed) {
+    std::mt19937 rng(seed);
+    std::vector<VoxelKey> voxels;
+    if (seed % 2 == 0) {
+      voxels = test::random_blob(seed, 1 + static_cast<int>(seed % 4));
+    } else {
+      const int spread = 5 + static_cast<int>(seed % 5) * 60;
+      std::uniform_int_distribution<int> d(-spread, spread);
+      const int n = 1 + static_cast<int>(rng() % 60);
+      for (int i = 0; i < n; ++i) {
+        voxels.push_back({static_cast<std::uint16_t>(32768 + d(rng)), static_cast<std::uint16_t>(32768 + d(rng)),
+                          static_cast<std::uint16_t>(32768 + d(rng))});
+      }
+      voxels = test::sorted(voxels);
+      voxels.erase(std::unique(voxels.begin(), voxels.end()), voxels.end());
+      std::shuffle(voxels.begin(), voxels.end(), rng);
+    }
+    std::vector<Eigen::Vector3d> dense;
+    std::vector<Eigen::Vector3d> sorted;
+    const int kept_dense = detail::voxel_hull_candidates(voxels, dense, detail::CandidateSearch::kDense);
+    const int kept_sorted = detail::voxel_hull_candidates(voxels, sorted, detail::CandidateSearch::kSorted);
+    EXPECT_EQ(kept_dense, kept_sorted) << "seed " << seed;
+    ASSERT_EQ(dense.size(), sorted.size()) << "seed " << seed;
+    for (std::size_t i = 0; i < dense.size(); ++i) EXPECT_EQ(dense[i], sorted[i]) << "seed " << seed;
+    const auto reference = all_corner_hull(voxels);
+    const auto hull = voxel_hull(voxels, kRes);
+    const auto a = sorted_vertices(reference);
+    const auto b = sorted_vertices(hull);
+    ASSERT_EQ(a.size(), b.size()) << "seed " << seed;
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(kRes * a[i], b[i]) << "seed " << seed;
     expect_contains_every_cube(hull, voxels, seed);
   }
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -118,6 +119,9 @@ class ObstaclePipeline {
   PointFate classify(const Eigen::Vector3f& p_W);
   void begin_frame(double timestamp_s, ObstacleSet& out);
   FrameStatus finish_prepare(ObstacleSet& out);
+  // Unique keys of point_keys_ into voxels_, in order of first hit, on the crop box's bitmap;
+  // false (voxels_ empty) when there is none or a key lies outside it.
+  bool voxelize_dense();
   void rebuild_static_map();
   // What is known of the pixels of a camera at one pose, depth value by depth value (see
   // build_known_pixels): per pixel, the depths inside the crop box and a run of depths known to be
@@ -170,6 +174,12 @@ class ObstaclePipeline {
   std::vector<Eigen::Vector3f> points_W_;
   std::vector<VoxelKey> point_keys_;
   std::unique_ptr<detail::VoxelHashSet> voxel_index_;
+  // Keys of the crop box's voxels start at crop_key_min_ and span crop_key_dims_; when that box is
+  // small enough, voxel_seen_ is a bitmap over it (all clear between frames) used instead of the
+  // hash set.
+  int crop_key_min_[3]{0, 0, 0};
+  std::size_t crop_key_dims_[3]{0, 0, 0};
+  std::vector<std::uint64_t> voxel_seen_;
   std::vector<VoxelKey> voxels_;
   VoxelClustering clustering_;
   InnerVoxelDeletion deletion_;

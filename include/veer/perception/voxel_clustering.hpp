@@ -45,6 +45,7 @@ class VoxelClustering {
   std::vector<int> by_z_;                // column search: voxel indices ordered by z
   std::vector<int> column_voxels_;       // column search: voxel indices grouped by column, by z within one
   std::vector<std::uint64_t> occupied_;  // column search: bitmap of the voxels not reached yet
+  std::vector<std::uint64_t> present_;   // column search: bitmap of all voxels (for ranks in a column)
   std::vector<char> visited_;
   std::vector<int> order_;
   std::vector<int> offsets_{0};

@@ -31,7 +31,8 @@ enum class HullMethod {
 /// its line of voxels on that corner's side, and if it is a vertex of the 2-D hull of those
 /// corners in its plane normal to z (exact integer arithmetic). Every vertex of the hull
 /// qualifies, so the hull of `corners` equals the hull of all 8 n corners. Returns the number of
-/// voxels that passed the first test. O(n log n), for any voxel set.
+/// voxels that passed the first test. O(n log n) for any voxel set (by sorting); O(n) plus the
+/// size of the bounding box (grids and a bitmap over it) when that box is small next to n.
 int voxel_hull_candidates(std::span<const VoxelKey> voxels, std::vector<Eigen::Vector3d>& corners);
 
 }  // namespace veer::perception
