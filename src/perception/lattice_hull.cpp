@@ -130,7 +130,9 @@ class Builder {
   [[nodiscard]] std::int64_t height(const Face& f, int point) const { return dot(f.n, p_[point] - p_[f.v[0]]); }
 
   int make_face(int a, int b, int c) {
-    Face f{};
+    // Filled in place: a face built on the stack and copied in costs a store-forwarding stall
+    // per face (its fields written one by one, then read as wide words).
+    Face& f = faces_.emplace_back();
     f.v[0] = a;
     f.v[1] = b;
     f.v[2] = c;
@@ -141,7 +143,6 @@ class Builder {
     f.farthest_height = 0;
     f.visible_stamp = 0;
     f.alive = true;
-    faces_.push_back(f);
     return static_cast<int>(faces_.size()) - 1;
   }
 

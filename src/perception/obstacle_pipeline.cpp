@@ -306,17 +306,20 @@ void ObstaclePipeline::for_each_depth_point(const DepthImage& image, const Camer
         continue;
       }
       if (use_known_pixels) {
+        // The static run lies inside the crop interval, which lies in range: the most common
+        // verdict first, one unsigned comparison per interval (an empty crop interval {1, 0} has
+        // span 0, so no depth is inside).
         const KnownPixel& k = known[i];
-        if (d < dmin || d > dmax) {
-          ++counts.out_of_range;
-          continue;
-        }
-        if (d < k.inside_first || d > k.inside_last) {
-          ++counts.cropped;
-          continue;
-        }
         if (static_cast<unsigned>(d - k.static_first) <= k.static_length) {
           ++counts.static_removed;
+          continue;
+        }
+        if (static_cast<unsigned>(d - k.inside_first) >= static_cast<unsigned>(k.inside_last - k.inside_first + 1)) {
+          if (d < dmin || d > dmax) {
+            ++counts.out_of_range;
+          } else {
+            ++counts.cropped;
+          }
           continue;
         }
       }
