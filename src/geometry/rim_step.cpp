@@ -19,6 +19,41 @@ constexpr int kMaxEvaluations = 8;
 // Largest step (radians): keeps Newton in the basin when the start is poor.
 constexpr double kMaxStep = 0.5;
 
+// Closest point of the hull of q[0 .. count) to the rim point p, as closest_point_to_origin over
+// q[k] - p, with the vertex and edge cases inline (they are most evaluations of the Newton loop;
+// `e` = q[1] - q[0], `ee` = |e|^2 and `inv_ee` = 1 / ee are the edge's, computed once per call).
+SimplexSolution closest_to(const std::array<Eigen::Vector3d, 4>& q, int count, const Eigen::Vector3d& p,
+                           const Eigen::Vector3d& e, double ee, double inv_ee, std::array<Eigen::Vector3d, 4>& w) {
+  SimplexSolution f;
+  if (count == 1 || (count == 2 && ee == 0.0)) {
+    f.count = 1;
+    f.index = {count - 1, 0, 0, 0};
+    f.lambda = {1.0, 0.0, 0.0, 0.0};
+    f.v = q[count - 1] - p;
+    return f;
+  }
+  if (count == 2) {
+    w[0] = q[0] - p;
+    w[1] = q[1] - p;
+    const double u = -w[0].dot(e) * inv_ee;
+    if (u <= 0.0 || u >= 1.0) {
+      const int i = u <= 0.0 ? 0 : 1;
+      f.count = 1;
+      f.index = {i, 0, 0, 0};
+      f.lambda = {1.0, 0.0, 0.0, 0.0};
+      f.v = w[i];
+      return f;
+    }
+    f.count = 2;
+    f.index = {0, 1, 0, 0};
+    f.lambda = {1.0 - u, u, 0.0, 0.0};
+    f.v = (1.0 - u) * w[0] + u * w[1];
+    return f;
+  }
+  for (int i = 0; i < count; ++i) w[i] = q[i] - p;
+  return closest_point_to_origin(w, count);
+}
+
 }  // namespace
 
 RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Vector3d, 4>& q, int count,
@@ -67,13 +102,15 @@ RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Ve
     }
   }
   bool pre_jumped = jumped.count != 0;
+  const Eigen::Vector3d edge = count == 2 ? Eigen::Vector3d(q[1] - q[0]) : Eigen::Vector3d::Zero();
+  const double edge_sq = edge.squaredNorm();
+  const double inv_edge_sq = edge_sq > 0.0 ? 1.0 / edge_sq : 0.0;
   for (int evaluation = 1; evaluation <= kMaxEvaluations; ++evaluation) {
     const double c = u.x();
     const double s = u.y();
     const Eigen::Vector3d p(radius * c, radius * s, z);
     std::array<Eigen::Vector3d, 4> w;
-    for (int i = 0; i < count; ++i) w[i] = q[i] - p;
-    const SimplexSolution f = closest_point_to_origin(w, count);
+    const SimplexSolution f = closest_to(q, count, p, edge, edge_sq, inv_edge_sq, w);
     const double dist_sq = f.v.squaredNorm();
     if (dist_sq < best.distance_sq) {
       best.p_rim = p;
@@ -109,9 +146,9 @@ RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Ve
       const Eigen::Vector3d tangent(-s, c, 0.0);
       const double slope = -radius * f.v.dot(tangent);
       // P'ᵀ(I - J)P': the part of P' that moves away from the edge.
-      const Eigen::Vector3d e = w[f.index[1]] - w[f.index[0]];
+      const Eigen::Vector3d e = count == 2 ? edge : Eigen::Vector3d(w[f.index[1]] - w[f.index[0]]);
       const double et = e.dot(tangent);
-      const double bend = radius * radius * (1.0 - et * et / e.squaredNorm());
+      const double bend = radius * radius * (1.0 - et * et * (count == 2 ? inv_edge_sq : 1.0 / e.squaredNorm()));
       const double curvature = bend + radius * f.v.dot(Eigen::Vector3d(c, s, 0.0));
       // Not locally convex in the angle: the rim is not where the closest point is.
       if (!(curvature > 0.0)) break;
@@ -119,7 +156,10 @@ RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Ve
       next = u + step * Eigen::Vector2d(-s, c);
       last = std::abs(step) < kFinalStep;
     }
-    u = next.normalized();
+    // Newton's late steps leave |next| within 1e-6 of 1: a series for 1/sqrt (error below 1e-18)
+    // spares the square root and division there.
+    const double excess = next.squaredNorm() - 1.0;
+    u = std::abs(excess) < 1e-6 ? Eigen::Vector2d(next * (1.0 - excess * (0.5 - 0.375 * excess))) : next.normalized();
   }
   return best;
 }

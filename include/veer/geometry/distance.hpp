@@ -183,26 +183,31 @@ bool cylinder_step(const Rim& rim, const MinkowskiDifference<A, B>& md, GjkSimpl
   }
   const double vv = sol.count == 0 ? INFINITY : sol.v.squaredNorm();
   if (!(feature.v.squaredNorm() < vv)) return false;
-  GjkSimplex next;
-  next.n = feature.count;
+  // The new simplex's points, built apart from `s` (which stays valid if the step is refused).
+  std::array<Eigen::Vector3d, 4> next_w;
+  std::array<int, 3> from{0, 0, 0};  // index of each new point's vertex in `set`
   Eigen::Vector3d v = Eigen::Vector3d::Zero();
-  for (int k = 0; k < next.n; ++k) {
-    const Eigen::Vector3d& o = set[feature.index[k]];
+  const int count = std::min(feature.count, 3);
+  for (int k = 0; k < count; ++k) {
+    from[k] = feature.index[k];
     if constexpr (kRimIsA) {
-      next.a[k] = p_cyl;
-      next.b[k] = o;
-      next.w[k] = p_cyl - q[feature.index[k]];
+      next_w[k] = p_cyl - q[from[k]];
     } else {
-      next.a[k] = o;
-      next.b[k] = p_cyl;
-      next.w[k] = o - md.to_a(p_cyl);
+      next_w[k] = set[from[k]] - md.to_a(p_cyl);
     }
-    v += feature.lambda[k] * next.w[k];
+    v += feature.lambda[k] * next_w[k];
   }
   // Rounding (B's side is rotated back) may undo a marginal gain: keep GJK's strict decrease.
   if (!(v.squaredNorm() < vv)) return false;
-  s = next;
-  sol.count = next.n;
+  std::array<Eigen::Vector3d, 4>& s_cyl = kRimIsA ? s.a : s.b;
+  std::array<Eigen::Vector3d, 4>& s_other = kRimIsA ? s.b : s.a;
+  for (int k = 0; k < count; ++k) {
+    s.w[k] = next_w[k];
+    s_cyl[k] = p_cyl;
+    s_other[k] = set[from[k]];
+  }
+  s.n = count;
+  sol.count = s.n;
   sol.index = {0, 1, 2, 3};
   sol.lambda = feature.lambda;
   sol.v = v;
