@@ -434,6 +434,32 @@ TEST(PolytopeSupport, HillClimbFindsTheScanMaximum) {
   }
 }
 
+// The warm-start climb (from the hint alone, no table) must reach the scan's maximum from any start:
+// nearby directions, far ones (a pose that jumped), invalid hints, and through PolytopeSupport and
+// an inflated polytope.
+TEST(PolytopeSupport, NearClimbFromAnyStartFindsTheScanMaximum) {
+  const unsigned seed = 24;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  for (int n : {10, 128, 2048}) {
+    const ConvexPolytope hull = test::ellipsoid_polytope(rng, n, {0.05, 0.08, 0.25});
+    const auto map = inflate(support_map(hull), 0.01);
+    int hint = -1;
+    Vector3d d(g(rng), g(rng), g(rng));
+    for (int k = 0; k < 600; ++k) {
+      // Small turns mostly, a jump to a random direction now and then, an invalid hint sometimes.
+      d = k % 7 == 0 ? Vector3d(g(rng), g(rng), g(rng)) : Vector3d(d + 0.02 * Vector3d(g(rng), g(rng), g(rng)));
+      if (k % 11 == 0) hint = k % 2 == 0 ? -1 : hull.vertex_count();
+      const double best = hull.vertices()[hull.support_index(d)].dot(d);
+      const int start = hint;
+      EXPECT_NEAR(hull.vertices()[hull.climb_support_index_near(d, start)].dot(d), best, 1e-15)
+          << "seed " << seed << " n " << n << " k " << k;
+      EXPECT_NEAR(near_support(map, d, hint).dot(d), best, 1e-15) << "seed " << seed << " n " << n << " k " << k;
+      ASSERT_TRUE(hint >= 0 && hint < hull.vertex_count()) << "seed " << seed << " n " << n << " k " << k;
+    }
+  }
+}
+
 // The direction table grows with the vertex count (1 x 1 up to 16 x 16 cells per cube face) and
 // is filled by climbing from cell to cell: on every table size its start vertex and the climb from
 // it must reach the scan's maximum, also for a flat polygon given by ring adjacency.

@@ -57,6 +57,13 @@ class ConvexPolytope {
     return climb_from(d, best);
   }
 
+  /// As climb_support_index(), but climbs from `start` alone when it is a vertex index (no table
+  /// look-up): for a direction close to the one `start` answered (a warm start). Same answer.
+  [[nodiscard]] int climb_support_index_near(const Eigen::Vector3d& d, int start) const {
+    if (start >= 0 && start < vertex_count()) return climb_from(d, start);
+    return climb_support_index(d, start);
+  }
+
   /// A vertex near the support in direction `d`, from a table of the supports at the centres of the
   /// cells of a grid on the direction cube (finer for larger polytopes, up to 16 x 16 cells per
   /// face); a start for hill climbing. O(1).

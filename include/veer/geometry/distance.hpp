@@ -71,6 +71,17 @@ struct DistanceResult {
 
 namespace detail {
 
+// True when the rotation and translation of X hold only finite numbers (the constant last row of
+// an isometry is never read). x * 0 is 0 for finite x and NaN otherwise, so one sum decides.
+inline bool pose_is_finite(const Eigen::Isometry3d& X) {
+  const double* m = X.data();  // column-major 4x4
+  double zero = 0.0;
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 3; ++r) zero += m[4 * c + r] * 0.0;
+  }
+  return zero == 0.0;
+}
+
 // Conservative result for non-finite input: the pair counts as deeply penetrating.
 inline DistanceResult invalid_input() { return DistanceResult{}; }
 
@@ -236,11 +247,8 @@ template <SupportMap A, SupportMap B>
 [[nodiscard]] DistanceResult distance(const A& a, const Eigen::Isometry3d& X_WA, const B& b,
                                       const Eigen::Isometry3d& X_WB, const DistanceOptions& options,
                                       DistanceCache& cache) {
-  if (!X_WA.matrix().allFinite() || !X_WB.matrix().allFinite()) return detail::invalid_input();
-  Eigen::Isometry3d X_AB;
-  X_AB.linear() = X_WA.linear().transpose() * X_WB.linear();
-  X_AB.translation() = X_WA.linear().transpose() * (X_WB.translation() - X_WA.translation());
-  const MinkowskiDifference<A, B> md(a, b, X_AB);
+  if (!detail::pose_is_finite(X_WA) || !detail::pose_is_finite(X_WB)) return detail::invalid_input();
+  const MinkowskiDifference<A, B> md(a, b, X_WA, X_WB);
   const double margin = a.margin() + b.margin();
   const double abs_tol = options.absolute_tolerance;
   const double rel_tol = options.relative_tolerance;
@@ -250,7 +258,8 @@ template <SupportMap A, SupportMap B>
   detail::GjkSimplex s;
   SimplexSolution sol;
   detail::CylinderStepMemo rim_memo;
-  if (cache.count >= 1 && cache.count <= 4) {
+  const bool warm = cache.count >= 1 && cache.count <= 4;
+  if (warm) {
     // Warm start: the stored support pairs are still points of the shapes, so their differences
     // are points of A ⊖ B at the new poses and the reduced simplex is a valid upper bound.
     for (int k = 0; k < cache.count; ++k) s.push(md.rebuild(cache.a[k], cache.b[k]));
@@ -284,7 +293,9 @@ template <SupportMap A, SupportMap B>
       end = End::kOverlap;
       break;
     }
-    const SupportPoint p = md.support(-v, hint_a, hint_b);
+    // A warm start's first direction is close to the last query's last one, which the hints answered.
+    const SupportPoint p =
+        warm && iterations == 0 ? md.support_near(-v, hint_a, hint_b) : md.support(-v, hint_a, hint_b);
     ++iterations;
     // Lower bound: every point x of A ⊖ B satisfies x·v >= p.w·v (p is extreme along -v), so the
     // core distance is at least p.w·v / |v|.

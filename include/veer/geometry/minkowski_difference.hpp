@@ -23,6 +23,13 @@ class MinkowskiDifference {
   /// `X_AB` is the pose of B's frame in A's frame.
   MinkowskiDifference(const A& a, const B& b, const Eigen::Isometry3d& X_AB)
       : a_(a), b_(b), R_AB_(X_AB.linear()), p_AB_(X_AB.translation()) {}
+  /// The same from the poses of both frames in a common frame W: X_AB = X_WA⁻¹ X_WB.
+  MinkowskiDifference(const A& a, const B& b, const Eigen::Isometry3d& X_WA, const Eigen::Isometry3d& X_WB)
+      : a_(a), b_(b) {
+    const auto R_AW = X_WA.linear().transpose();
+    R_AB_.noalias() = R_AW * X_WB.linear();
+    p_AB_.noalias() = R_AW * (X_WB.translation() - X_WA.translation());
+  }
 
   /// Support point of A ⊖ B in direction `d` (A's frame, need not be unit): the support of A along d
   /// minus the support of B along -d. `hint_a` and `hint_b` are the maps' hints (see SupportMap).
@@ -30,6 +37,15 @@ class MinkowskiDifference {
     SupportPoint s;
     s.a = a_.support(d, hint_a);
     s.b = b_.support(-(R_AB_.transpose() * d), hint_b);
+    s.w = s.a - to_a(s.b);
+    return s;
+  }
+  /// As support(), for a direction close to the one the hints answered last (the first support
+  /// call of a warm-started query; see near_support()). Same answer.
+  [[nodiscard]] SupportPoint support_near(const Eigen::Vector3d& d, int& hint_a, int& hint_b) const {
+    SupportPoint s;
+    s.a = near_support(a_, d, hint_a);
+    s.b = near_support(b_, -(R_AB_.transpose() * d), hint_b);
     s.w = s.a - to_a(s.b);
     return s;
   }

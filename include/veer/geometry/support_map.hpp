@@ -117,11 +117,30 @@ struct PolytopeSupport {
     hint = p.vertex_count() <= kPolytopeScanThreshold ? p.support_index(d) : p.climb_support_index(d, hint);
     return p.vertices()[hint];
   }
+  /// As support(), for a direction close to the one `hint` answered last (a warm start): climbs
+  /// from `hint` alone, skipping the direction table. Same answer.
+  [[nodiscard]] Eigen::Vector3d support_near(const Eigen::Vector3d& d, int& hint) const {
+    const ConvexPolytope& p = *polytope;
+    hint = p.vertex_count() <= kPolytopeScanThreshold ? p.support_index(d) : p.climb_support_index_near(d, hint);
+    return p.vertices()[hint];
+  }
   /// No margin.
   [[nodiscard]] double margin() const { return 0.0; }
   /// The mean of the vertices.
   [[nodiscard]] Eigen::Vector3d centre() const { return polytope->centroid(); }
 };
+
+/// The support of `s` in direction `d` when `hint` answered a nearby direction last (a warm start):
+/// the map's `support_near(d, hint)` where it has one (it may skip work a far direction needs),
+/// else `support(d, hint)`. Same answer either way.
+template <SupportMap S>
+[[nodiscard]] Eigen::Vector3d near_support(const S& s, const Eigen::Vector3d& d, int& hint) {
+  if constexpr (requires { s.support_near(d, hint); }) {
+    return s.support_near(d, hint);
+  } else {
+    return s.support(d, hint);
+  }
+}
 
 /// A support map grown by `radius` metres in every direction (Minkowski sum with a ball): a sphere
 /// is an inflated point, a capsule an inflated segment, a padded link an inflated cylinder. GJK
@@ -134,6 +153,12 @@ struct Inflated {
 
   /// The core's support point (the margin is not included; see SupportMap).
   [[nodiscard]] Eigen::Vector3d support(const Eigen::Vector3d& d, int& hint) const { return core.support(d, hint); }
+  /// The core's support_near() (see near_support()), when it has one.
+  [[nodiscard]] Eigen::Vector3d support_near(const Eigen::Vector3d& d, int& hint) const requires
+      requires(const Core& c, int& h) {
+    c.support_near(d, h);
+  }
+  { return core.support_near(d, hint); }
   /// The core's margin plus `radius`.
   [[nodiscard]] double margin() const { return core.margin() + radius; }
   /// The core's centre.
