@@ -8,7 +8,8 @@ namespace veer::perception::detail {
 namespace {
 
 // Components differ by at most 2^17, so a face normal (cross product of two differences) has
-// components below 2^35 and a signed distance n . (p - v0) stays below 2^54: exact in 64 bits.
+// components below 2^35, and with components of at most 2^16 a product n . p stays below 2^53
+// and a signed distance n . p - n . v0 below 2^54: exact in 64 bits.
 // Products of two normals (the extreme-point test) need 128 bits.
 __extension__ typedef __int128 Wide;
 
@@ -29,11 +30,12 @@ WideVec wide_cross(const Vec& a, const Vec& b) {
 bool is_zero(const WideVec& v) { return v.x == 0 && v.y == 0 && v.z == 0; }
 
 struct Face {
-  int v[3];      // counter-clockwise seen from outside
-  int nb[3];     // nb[i]: the face across edge v[i] -> v[(i + 1) % 3]
-  Vec n;         // outward normal (v1 - v0) x (v2 - v0), exact
-  int outside;   // head of the list of points strictly above the face (next_ links them), -1: none
-  int farthest;  // the point of that list farthest above the face
+  int v[3];             // counter-clockwise seen from outside
+  int nb[3];            // nb[i]: the face across edge v[i] -> v[(i + 1) % 3]
+  Vec n;                // outward normal (v1 - v0) x (v2 - v0), exact
+  std::int64_t offset;  // n . v0: the height of p above the face is n . p - offset
+  int outside;          // head of the list of points strictly above the face (next_ links them), -1: none
+  int farthest;         // the point of that list farthest above the face
   std::int64_t farthest_height;
   int visible_stamp;
   bool alive;
@@ -127,7 +129,9 @@ class Builder {
   }
 
  private:
-  [[nodiscard]] std::int64_t height(const Face& f, int point) const { return dot(f.n, p_[point] - p_[f.v[0]]); }
+  // The plane's offset stored with the face saves the look-up of its first vertex in the
+  // innermost loop (assign); the same exact value as n . (p - v0).
+  [[nodiscard]] std::int64_t height(const Face& f, int point) const { return dot(f.n, p_[point]) - f.offset; }
 
   int make_face(int a, int b, int c) {
     // Filled in place: a face built on the stack and copied in costs a store-forwarding stall
@@ -138,6 +142,7 @@ class Builder {
     f.v[2] = c;
     f.nb[0] = f.nb[1] = f.nb[2] = -1;
     f.n = cross(p_[b] - p_[a], p_[c] - p_[a]);
+    f.offset = dot(f.n, p_[a]);
     f.outside = -1;
     f.farthest = -1;
     f.farthest_height = 0;
