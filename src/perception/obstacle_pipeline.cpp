@@ -78,6 +78,17 @@ ObstaclePipeline::~ObstaclePipeline() = default;
 ObstaclePipeline::ObstaclePipeline(ObstaclePipeline&&) noexcept = default;
 ObstaclePipeline& ObstaclePipeline::operator=(ObstaclePipeline&&) noexcept = default;
 
+// Inline: one bit test per classified point (only this file calls it).
+inline bool ObstaclePipeline::static_bit(const VoxelKey& key) const {
+  if (static_bits_.empty()) return false;
+  const int x = key.x - static_min_.x;
+  const int y = key.y - static_min_.y;
+  const int z = key.z - static_min_.z;
+  if (x < 0 || y < 0 || z < 0 || x >= static_dims_[0] || y >= static_dims_[1] || z >= static_dims_[2]) return false;
+  const std::size_t i = (static_cast<std::size_t>(x) * static_dims_[1] + y) * static_dims_[2] + z;
+  return (static_bits_[i >> 6] >> (i & 63)) & 1u;
+}
+
 // ----------------------------------------------------------------------------------------------
 // Static scene (set-up code)
 
@@ -363,16 +374,6 @@ void ObstaclePipeline::prepare_robot(std::span<const geometry::PlacedShape> robo
     robot_prepared_.push_back(
         {&s.shape, s.X_WS.inverse(Eigen::Isometry), s.X_WS.translation(), r * r, params_.self_padding_m});
   }
-}
-
-bool ObstaclePipeline::static_bit(const VoxelKey& key) const {
-  if (static_bits_.empty()) return false;
-  const int x = key.x - static_min_.x;
-  const int y = key.y - static_min_.y;
-  const int z = key.z - static_min_.z;
-  if (x < 0 || y < 0 || z < 0 || x >= static_dims_[0] || y >= static_dims_[1] || z >= static_dims_[2]) return false;
-  const std::size_t i = (static_cast<std::size_t>(x) * static_dims_[1] + y) * static_dims_[2] + z;
-  return (static_bits_[i >> 6] >> (i & 63)) & 1u;
 }
 
 ObstaclePipeline::PointFate ObstaclePipeline::classify(const Eigen::Vector3f& p_W) {
