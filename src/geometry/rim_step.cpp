@@ -54,6 +54,28 @@ SimplexSolution closest_to(const std::array<Eigen::Vector3d, 4>& q, int count, c
   return closest_point_to_origin(w, count);
 }
 
+// The closest point of the triangle q[0 .. 3) to p when it is p's projection on the triangle's plane,
+// i.e. when that projection lies strictly inside: written to `f` (as closest_point_to_origin over
+// q[k] - p) and true; false otherwise. `n` = (q[1] - q[0]) x (q[2] - q[0]), non-zero. The weights are
+// the triple products n·(w_j x w_k) of w = q - p over |n|^2: the offset of the projection from p is
+// parallel to n and drops out of them, so no projection is formed before the test.
+bool triangle_interior(const std::array<Eigen::Vector3d, 4>& q, const Eigen::Vector3d& p, const Eigen::Vector3d& n,
+                       SimplexSolution& f) {
+  const Eigen::Vector3d w0 = q[0] - p;
+  const Eigen::Vector3d w1 = q[1] - p;
+  const Eigen::Vector3d w2 = q[2] - p;
+  const double c0 = n.dot(w1.cross(w2));
+  const double c1 = n.dot(w2.cross(w0));
+  const double c2 = n.dot(w0.cross(w1));
+  if (!(c0 > 0.0 && c1 > 0.0 && c2 > 0.0)) return false;
+  const double inv = 1.0 / (c0 + c1 + c2);  // = 1 / |n|^2 up to rounding
+  f.count = 3;
+  f.index = {0, 1, 2, 0};
+  f.lambda = {c0 * inv, c1 * inv, c2 * inv, 0.0};
+  f.v = f.lambda[0] * w0 + f.lambda[1] * w1 + f.lambda[2] * w2;
+  return true;
+}
+
 }  // namespace
 
 RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Vector3d, 4>& q, int count,
@@ -84,6 +106,7 @@ RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Ve
   // previous answer's sub-feature): jump to its closed form at once, the first evaluation checks it.
   // If the check fails, the search restarts from the caller's start.
   const Eigen::Vector2d start = u;
+  Eigen::Vector3d jump_normal = Eigen::Vector3d::Zero();  // the triangle jump's plane normal, q's orientation
   if (count == 1 && (q[0].x() != 0.0 || q[0].y() != 0.0)) {
     u = q[0].head<2>().normalized();
     jumped.count = 1;
@@ -95,6 +118,7 @@ RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Ve
     const double centre_side = n.dot(Eigen::Vector3d(0.0, 0.0, z) - q[0]);
     const double reach = radius * n.head<2>().norm();
     if (std::abs(centre_side) > reach && reach > 0.0) {
+      jump_normal = n;
       if (centre_side < 0.0) n = -n;  // towards the rim
       u = -n.head<2>().normalized();
       jumped.count = 3;
@@ -109,6 +133,16 @@ RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Ve
     const double c = u.x();
     const double s = u.y();
     const Eigen::Vector3d p(radius * c, radius * s, z);
+    // The triangle jump is checked directly (a third of warm GJK queries end here): when p's
+    // projection on the plane is inside, the interior is the active sub-feature and the jump exact.
+    SimplexSolution interior;
+    if (pre_jumped && jumped.count == 3 && triangle_interior(q, p, jump_normal, interior)) {
+      best.p_rim = p;
+      best.feature = interior;
+      best.distance_sq = interior.v.squaredNorm();
+      best.evaluations = evaluation;
+      break;
+    }
     std::array<Eigen::Vector3d, 4> w;
     const SimplexSolution f = closest_to(q, count, p, edge, edge_sq, inv_edge_sq, w);
     const double dist_sq = f.v.squaredNorm();

@@ -118,6 +118,84 @@ TEST(ClosestRimPoint, NeverReportsACloserPairThanExists) {
   }
 }
 
+// A triangle facing an end-disc rim across a tilted plane that leaves the whole disc on one side, at
+// gap `h` from the rim point deepest towards it, p* = (-r n_xy / |n_xy|, z): the closest pair is p*
+// and its projection c = p* - h n (closed form) when the triangle contains c. `shift` moves the
+// triangle within its plane (a large shift leaves c outside it).
+Points tilted_triangle(std::mt19937& rng, double r, double z, double h, double shift, Vector3d& p_star) {
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
+  std::uniform_real_distribution<double> tilt(0.2, 1.3);
+  std::uniform_real_distribution<double> size(0.02, 0.2);
+  const double a = angle(rng);
+  const double b = tilt(rng);
+  // Unit normal from the triangle towards the disc; its z sign puts the triangle beyond the end disc.
+  const Vector3d n(std::sin(b) * std::cos(a), std::sin(b) * std::sin(a), (z > 0 ? -1.0 : 1.0) * std::cos(b));
+  p_star = Vector3d(-r * std::cos(a), -r * std::sin(a), z);
+  const Vector3d c = p_star - h * n;
+  const Vector3d e1 = n.cross(Vector3d::UnitZ()).normalized();
+  const Vector3d e2 = n.cross(e1);
+  const double a0 = angle(rng);
+  Points q;
+  for (int i = 0; i < 3; ++i) {
+    const double t = a0 + 2.0 * std::numbers::pi * i / 3.0;
+    q[i] = c + shift * e1 + size(rng) * (std::cos(t) * e1 + std::sin(t) * e2);
+  }
+  q[3] = Vector3d::Zero();
+  return q;
+}
+
+TEST(ClosestRimPoint, TriangleJumpIsExactWhenTheProjectionIsInside) {
+  // The warm start's triangle jump, checked directly: one evaluation, the closed-form pair.
+  constexpr unsigned kSeed = 44;
+  std::mt19937 rng(kSeed);
+  std::uniform_real_distribution<double> radius(0.02, 0.2);
+  std::uniform_real_distribution<double> gap(1e-4, 0.1);
+  std::uniform_real_distribution<double> noise(-1.0, 1.0);
+  for (int k = 0; k < 60; ++k) {
+    const double r = radius(rng);
+    const double z = k % 2 == 0 ? 0.175 : -0.175;
+    const double h = gap(rng);
+    Vector3d p_star;
+    const Points q = tilted_triangle(rng, r, z, h, 0.0, p_star);
+    const RimClosest rc = closest_rim_point(r, z, q, 3, noise(rng));
+    EXPECT_EQ(rc.evaluations, 1) << "seed " << kSeed << " case " << k;
+    EXPECT_EQ(rc.feature.count, 3) << "seed " << kSeed << " case " << k;
+    EXPECT_NEAR(std::sqrt(rc.distance_sq), h, 1e-13) << "seed " << kSeed << " case " << k;
+    EXPECT_NEAR((rc.p_rim - p_star).norm(), 0.0, 1e-12) << "seed " << kSeed << " case " << k;
+    EXPECT_NEAR(std::sqrt(rc.distance_sq), brute_rim_distance(r, z, q, 3), 1e-10) << "seed " << kSeed << " case " << k;
+    EXPECT_NEAR(feature_distance(rc.p_rim + rc.feature.v, q, 3), 0.0, 1e-12) << "seed " << kSeed << " case " << k;
+    EXPECT_NEAR(rc.feature.lambda[0] + rc.feature.lambda[1] + rc.feature.lambda[2], 1.0, 1e-14);
+  }
+}
+
+TEST(ClosestRimPoint, TriangleJumpFallsBackWhenTheProjectionIsOutside) {
+  // The same planes with the triangle moved aside in its plane: the interior is not the answer, the
+  // search continues and still finds the dense scan's minimum.
+  constexpr unsigned kSeed = 45;
+  std::mt19937 rng(kSeed);
+  std::uniform_real_distribution<double> gap(1e-3, 0.1);
+  std::uniform_real_distribution<double> shift(0.25, 0.4);
+  std::uniform_real_distribution<double> noise(-0.3, 0.3);
+  int searched = 0;
+  for (int k = 0; k < 60; ++k) {
+    const double r = 0.06;
+    const double z = k % 2 == 0 ? 0.175 : -0.175;
+    const double h = gap(rng);
+    Vector3d p_star;
+    const Points q = tilted_triangle(rng, r, z, h, (k % 4 < 2 ? 1.0 : -1.0) * shift(rng), p_star);
+    // Start near the closest rim point of the moved triangle (as GJK's estimate would be).
+    const double expected = brute_rim_distance(r, z, q, 3);
+    const Vector3d centre = (q[0] + q[1] + q[2]) / 3.0;
+    const RimClosest rc = closest_rim_point(r, z, q, 3, std::atan2(centre.y(), centre.x()) + noise(rng));
+    EXPECT_GT(std::sqrt(rc.distance_sq), h) << "seed " << kSeed << " case " << k;
+    EXPECT_GE(std::sqrt(rc.distance_sq), expected - 1e-12) << "seed " << kSeed << " case " << k;
+    EXPECT_NEAR(feature_distance(rc.p_rim + rc.feature.v, q, 3), 0.0, 1e-12) << "seed " << kSeed << " case " << k;
+    if (std::sqrt(rc.distance_sq) - expected < 1e-10) ++searched;
+    EXPECT_GT(rc.evaluations, 1) << "seed " << kSeed << " case " << k;
+  }
+  EXPECT_GT(searched, 40);  // Newton from a nearby start reaches the minimum in most cases
+}
+
 // Smallest distance from the lateral line at angle t (|z| <= h) to the feature, by a ternary search
 // over z (the distance from a point moving along a line to a convex set is convex).
 double side_line_distance(double r, double h, const Points& q, int count, double t) {
