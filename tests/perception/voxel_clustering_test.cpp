@@ -61,8 +61,26 @@ TEST(VoxelClustering, MatchesBruteForceComponents) {
   EXPECT_GE(multi, 4);  // the random sets are representative: many have several components
 }
 
-// A far-away voxel makes the bounding box too large for the dense grid, so the same voxels go
-// through the hashed search: both searches give the same components in the same order.
+// Removes repeated voxels and shuffles `voxels`, then clusters them with the dense search and,
+// with one far-away voxel added (the bounding box is then too large for the dense grid), with the
+// hashed search: both must give the same components in the same order.
+void expect_dense_matches_hashed(std::vector<VoxelKey>& voxels, std::mt19937& rng, VoxelClustering& dense,
+                                 VoxelClustering& hashed, unsigned seed) {
+  std::sort(voxels.begin(), voxels.end());
+  voxels.erase(std::unique(voxels.begin(), voxels.end()), voxels.end());
+  std::shuffle(voxels.begin(), voxels.end(), rng);
+  dense.run(voxels);
+  std::vector<VoxelKey> with_far = voxels;
+  with_far.push_back({65000, 65000, 65000});
+  hashed.run(with_far);
+  ASSERT_EQ(hashed.cluster_count(), dense.cluster_count() + 1) << "seed " << seed;
+  for (int k = 0; k < dense.cluster_count(); ++k) {
+    const auto a = dense.cluster(k);
+    const auto b = hashed.cluster(k);
+    ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << "seed " << seed << " cluster " << k;
+  }
+}
+
 // Columns far longer than a bitmap word (a voxel's index is its rank in its column, counted over
 // several words), with gaps, and one workspace reused on boxes of different sizes (its bitmaps
 // must be clear again after every run): the same components in the same order as the hashed search.
@@ -84,18 +102,8 @@ TEST(VoxelClustering, TallColumnsAndReusedWorkspaceAgreeWithHashed) {
         if (rng() % 7 != 0) voxels.push_back({std::uint16_t(x), std::uint16_t(y), std::uint16_t(z)});
       }
     }
-    std::sort(voxels.begin(), voxels.end());
-    voxels.erase(std::unique(voxels.begin(), voxels.end()), voxels.end());
-    std::shuffle(voxels.begin(), voxels.end(), rng);
-    dense.run(voxels);
-    voxels.push_back({65000, 65000, 65000});
-    hashed.run(voxels);
-    ASSERT_EQ(hashed.cluster_count(), dense.cluster_count() + 1) << "seed " << seed;
-    for (int k = 0; k < dense.cluster_count(); ++k) {
-      const auto a = dense.cluster(k);
-      const auto b = hashed.cluster(k);
-      ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << "seed " << seed << " cluster " << k;
-    }
+    expect_dense_matches_hashed(voxels, rng, dense, hashed, seed);
+    if (::testing::Test::HasFatalFailure()) return;
   }
 }
 
@@ -108,20 +116,9 @@ TEST(VoxelClustering, DenseAndHashedSearchesAgree) {
     std::uniform_int_distribution<int> c(32740, 32800);
     for (int i = 0; i < 200; ++i)
       voxels.push_back({std::uint16_t(c(rng)), std::uint16_t(c(rng)), std::uint16_t(c(rng))});
-    std::sort(voxels.begin(), voxels.end());
-    voxels.erase(std::unique(voxels.begin(), voxels.end()), voxels.end());
-    std::shuffle(voxels.begin(), voxels.end(), rng);
-    dense.run(voxels);
-    voxels.push_back({65000, 65000, 65000});
-    hashed.run(voxels);
-    ASSERT_EQ(hashed.cluster_count(), dense.cluster_count() + 1) << "seed " << seed;
-    for (int k = 0; k < dense.cluster_count(); ++k) {
-      const auto a = dense.cluster(k);
-      const auto b = hashed.cluster(k);
-      ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << "seed " << seed << " cluster " << k;
-    }
+    expect_dense_matches_hashed(voxels, rng, dense, hashed, seed);
+    if (::testing::Test::HasFatalFailure()) return;
     // And the partition is the brute-force one.
-    voxels.pop_back();
     const auto labels = brute_labels(voxels);
     std::vector<int> ours(voxels.size(), -1);
     for (int k = 0; k < dense.cluster_count(); ++k) {
