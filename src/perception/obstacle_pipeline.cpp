@@ -1,6 +1,7 @@
 #include "veer/perception/obstacle_pipeline.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <chrono>
 #include <cmath>
@@ -470,25 +471,25 @@ bool ObstaclePipeline::voxelize_dense() {
   const std::size_t nx = crop_key_dims_[0];
   const std::size_t ny = crop_key_dims_[1];
   const std::size_t nz = crop_key_dims_[2];
+  // Unsigned: a component below the box wraps to a large value.
+  auto offsets = [&](const VoxelKey& k) {
+    return std::array<std::size_t, 3>{static_cast<std::size_t>(k.x - crop_key_min_[0]),
+                                      static_cast<std::size_t>(k.y - crop_key_min_[1]),
+                                      static_cast<std::size_t>(k.z - crop_key_min_[2])};
+  };
+  auto seen_bit = [&](const std::array<std::size_t, 3>& o) { return (o[0] * ny + o[1]) * nz + o[2]; };
   auto clear_seen = [&] {
-    for (const VoxelKey& k : voxels_) {
-      const std::size_t b = ((static_cast<std::size_t>(k.x - crop_key_min_[0]) * ny) + (k.y - crop_key_min_[1])) * nz +
-                            static_cast<std::size_t>(k.z - crop_key_min_[2]);
-      voxel_seen_[b >> 6] = 0;
-    }
+    for (const VoxelKey& k : voxels_) voxel_seen_[seen_bit(offsets(k)) >> 6] = 0;
   };
   for (const VoxelKey& k : point_keys_) {
-    // Unsigned: a component below the box wraps to a large value.
-    const std::size_t x = static_cast<std::size_t>(k.x - crop_key_min_[0]);
-    const std::size_t y = static_cast<std::size_t>(k.y - crop_key_min_[1]);
-    const std::size_t z = static_cast<std::size_t>(k.z - crop_key_min_[2]);
-    if (x >= nx || y >= ny || z >= nz) {
+    const std::array<std::size_t, 3> o = offsets(k);
+    if (o[0] >= nx || o[1] >= ny || o[2] >= nz) {
       // Not expected (see the constructor); the hash set takes any key.
       clear_seen();
       voxels_.clear();
       return false;
     }
-    const std::size_t b = (x * ny + y) * nz + z;
+    const std::size_t b = seen_bit(o);
     const std::uint64_t bit = std::uint64_t{1} << (b & 63);
     std::uint64_t& word = voxel_seen_[b >> 6];
     if ((word & bit) != 0) continue;
@@ -523,7 +524,6 @@ FrameStatus ObstaclePipeline::finish_prepare(ObstacleSet& out) {
       bool inserted = false;
       voxel_index_->insert(p, inserted);
     }
-    voxels_.clear();
     for (std::uint64_t p : voxel_index_->keys()) voxels_.push_back(VoxelKey::unpack(p));
   }
   c.voxels = static_cast<long>(voxels_.size());

@@ -20,10 +20,8 @@ struct SupportPoint {
 template <SupportMap A, SupportMap B>
 class MinkowskiDifference {
  public:
-  /// `X_AB` is the pose of B's frame in A's frame.
-  MinkowskiDifference(const A& a, const B& b, const Eigen::Isometry3d& X_AB)
-      : a_(a), b_(b), R_AB_(X_AB.linear()), p_AB_(X_AB.translation()) {}
-  /// The same from the poses of both frames in a common frame W: X_AB = X_WA⁻¹ X_WB.
+  /// `X_WA` and `X_WB` are the poses of A's and B's frames in a common frame W; B's pose in A's
+  /// frame, X_AB = X_WA⁻¹ X_WB, is formed once here.
   MinkowskiDifference(const A& a, const B& b, const Eigen::Isometry3d& X_WA, const Eigen::Isometry3d& X_WB)
       : a_(a), b_(b) {
     const auto R_AW = X_WA.linear().transpose();
