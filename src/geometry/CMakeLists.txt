@@ -4,6 +4,7 @@ veer_add_layer(geometry
     convex_polytope.cpp
     shape.cpp
     simplex.cpp
+    segment_pair.cpp
     rim_step.cpp
     distance.cpp
     point_containment.cpp

@@ -1,5 +1,6 @@
 #include "veer/geometry/convex_polytope.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -108,6 +109,27 @@ void ConvexPolytope::build_adjacency(const std::vector<std::vector<int>>& neighb
   centroid_ = Eigen::Vector3d::Zero();
   for (const auto& v : vertices_) centroid_ += v;
   centroid_ /= static_cast<double>(vertices_.size());
+  build_spine();
+}
+
+void ConvexPolytope::build_spine() {
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const auto& v : vertices_) scatter += (v - centroid_) * (v - centroid_).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+  eigen.computeDirect(scatter);  // eigenvalues ascending: column 2 is the principal axis
+  const Eigen::Vector3d length_axis = eigen.eigenvectors().col(2);
+  const Eigen::Vector3d width_axis = eigen.eigenvectors().col(1);
+  double lo = 0.0, hi = 0.0, width_lo = 0.0, width_hi = 0.0;
+  for (const auto& v : vertices_) {
+    const double t = (v - centroid_).dot(length_axis);
+    const double u = (v - centroid_).dot(width_axis);
+    lo = std::min(lo, t), hi = std::max(hi, t);
+    width_lo = std::min(width_lo, u), width_hi = std::max(width_hi, u);
+  }
+  const double half_width = 0.5 * (width_hi - width_lo);
+  spine_ = {centroid_ + std::min(0.0, lo + half_width) * length_axis,
+            centroid_ + std::max(0.0, hi - half_width) * length_axis};
+  if (!spine_.a.allFinite() || !spine_.b.allFinite()) spine_ = {centroid_, centroid_};  // eigen solver failed
 }
 
 int ConvexPolytope::support_index(const Eigen::Vector3d& d) const {

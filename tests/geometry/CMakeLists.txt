@@ -3,6 +3,7 @@ veer_add_test(geometry_test
     primitive_support_test.cpp
     convex_polytope_test.cpp
     simplex_test.cpp
+    segment_pair_test.cpp
     rim_step_test.cpp
     distance_test.cpp
     point_containment_test.cpp

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <limits>
 
 #include "veer/error.hpp"
@@ -16,6 +17,14 @@ ConvexPolytope unit_cube() {
   std::vector<std::array<int, 3>> t = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                                        {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
   return {v, t};
+}
+
+// The unit cube scaled to `size`, centred at `centre` and turned by `R`.
+ConvexPolytope cuboid(const Eigen::Vector3d& size, const Eigen::Matrix3d& R, const Eigen::Vector3d& centre) {
+  const ConvexPolytope cube = unit_cube();
+  std::vector<Eigen::Vector3d> v;
+  for (const auto& c : cube.vertices()) v.push_back(centre + R * (c - Eigen::Vector3d::Constant(0.5)).cwiseProduct(size));
+  return {v, {cube.triangles().begin(), cube.triangles().end()}};
 }
 
 TEST(ConvexPolytope, CubeHasVolumeOneAndEdgeAdjacency) {
@@ -35,6 +44,33 @@ TEST(ConvexPolytope, SupportIsFarthestVertex) {
   const ConvexPolytope cube = unit_cube();
   EXPECT_TRUE(cube.support({1, 1, 1}).isApprox(Eigen::Vector3d(1, 1, 1)));
   EXPECT_TRUE(cube.support({-1, 2, -0.5}).isApprox(Eigen::Vector3d(0, 1, 0)));
+}
+
+TEST(ConvexPolytope, SpineRunsAlongTheLengthLessHalfTheWidth) {
+  // A 1.0 x 0.2 x 0.1 m bar: principal axis along its length, half width 0.1 m, so the spine ends
+  // 0.5 - 0.1 = 0.4 m either side of the centre (the axis of a capsule of radius 0.1 m spanning it).
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Vector3d centre(0.3, -0.2, 1.1);
+  const ConvexPolytope bar = cuboid({1.0, 0.2, 0.1}, R, centre);
+  const Spine s = bar.spine();
+  const Eigen::Vector3d length = R.col(0);
+  const double along_a = (s.a - centre).dot(length);
+  const double along_b = (s.b - centre).dot(length);
+  EXPECT_NEAR(std::min(along_a, along_b), -0.4, 1e-12);
+  EXPECT_NEAR(std::max(along_a, along_b), 0.4, 1e-12);
+  EXPECT_NEAR((s.a - centre).cross(length).norm(), 0.0, 1e-12);  // on the bar's axis
+  EXPECT_NEAR((s.b - centre).cross(length).norm(), 0.0, 1e-12);
+  // A cube has no length beyond its width: the spine shrinks to the centroid.
+  const ConvexPolytope cube = cuboid({0.3, 0.3, 0.3}, R, centre);
+  EXPECT_TRUE(cube.spine().a.isApprox(centre, 1e-12));
+  EXPECT_TRUE(cube.spine().b.isApprox(centre, 1e-12));
+  // Degenerate hulls: a segment is its own spine, a point is its spine's both ends.
+  const auto seg = ConvexPolytope::from_adjacency({{0, 0, 0}, {0, 0, 1}}, {{1}, {0}});
+  EXPECT_NEAR(std::min(seg.spine().a.z(), seg.spine().b.z()), 0.0, 1e-12);
+  EXPECT_NEAR(std::max(seg.spine().a.z(), seg.spine().b.z()), 1.0, 1e-12);
+  const auto point = ConvexPolytope::from_adjacency({{1, 2, 3}}, {{}});
+  EXPECT_EQ(point.spine().a, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(point.spine().b, Eigen::Vector3d(1, 2, 3));
 }
 
 TEST(ConvexPolytope, RejectsBadInput) {

@@ -11,6 +11,7 @@
 #include "veer/geometry/capsule.hpp"
 #include "veer/geometry/cylinder.hpp"
 #include "veer/geometry/sphere.hpp"
+#include "veer/geometry/support_map.hpp"
 
 namespace veer::geometry {
 namespace {
@@ -88,6 +89,26 @@ TEST(BoxSupport, IsFarthestCorner) {
     }
     EXPECT_DOUBLE_EQ(p.dot(d), best) << "seed " << kSeed;
   }
+}
+
+TEST(SupportMapSpine, IsTheAxisOfTheCoreLengthwise) {
+  // Capsule and cylinder: the axis between the end-cap / end-disc centres; sphere: its centre.
+  const Spine capsule = support_map(Capsule{0.05, 0.4}).spine();
+  EXPECT_EQ(capsule.a, Eigen::Vector3d(0, 0, -0.2));
+  EXPECT_EQ(capsule.b, Eigen::Vector3d(0, 0, 0.2));
+  const Spine cylinder = support_map(Cylinder{0.06, 0.35}).spine();
+  EXPECT_EQ(cylinder.a, Eigen::Vector3d(0, 0, -0.175));
+  EXPECT_EQ(cylinder.b, Eigen::Vector3d(0, 0, 0.175));
+  const Spine sphere = support_map(Sphere{0.1}).spine();
+  EXPECT_EQ(sphere.a, sphere.b);
+  EXPECT_EQ(sphere.a, Eigen::Vector3d::Zero());
+  // Box: along the longest side, less half the middle side at each end (0.3 - 0.2 = 0.1 m along y).
+  const Spine box = support_map(Box::from_size({0.2, 0.6, 0.4})).spine();
+  EXPECT_TRUE(box.a.isApprox(Eigen::Vector3d(0, -0.1, 0)));
+  EXPECT_TRUE(box.b.isApprox(Eigen::Vector3d(0, 0.1, 0)));
+  const Spine cube = support_map(Box::from_size({0.3, 0.3, 0.3})).spine();
+  EXPECT_EQ(cube.a, Eigen::Vector3d::Zero());
+  EXPECT_EQ(cube.b, Eigen::Vector3d::Zero());
 }
 
 }  // namespace

@@ -7,6 +7,8 @@
 #include <span>
 #include <vector>
 
+#include "veer/geometry/spine.hpp"
+
 namespace veer::geometry {
 
 /// A convex polytope given by its hull vertices (local frame) and the hull's vertex adjacency
@@ -93,6 +95,11 @@ class ConvexPolytope {
   [[nodiscard]] std::span<const int> seed_vertices() const { return seeds_; }
   /// Mean of the vertices (local frame, metres): a point of the polytope.
   [[nodiscard]] const Eigen::Vector3d& centroid() const { return centroid_; }
+  /// The axis of the capsule that roughly fits the polytope (local frame): through the centroid along
+  /// the vertices' principal axis, spanning their extent along it less, at each end, half their extent
+  /// along the second principal axis (the centroid alone for round or flat-and-wide hulls). GJK's
+  /// first search direction (see Spine); not guaranteed to lie inside the hull.
+  [[nodiscard]] const Spine& spine() const { return spine_; }
 
   /// Enclosed volume (m^3) from the triangles; 0 for degenerate hulls.
   [[nodiscard]] double volume() const;
@@ -100,6 +107,7 @@ class ConvexPolytope {
  private:
   ConvexPolytope() = default;
   void build_adjacency(const std::vector<std::vector<int>>& neighbours);
+  void build_spine();
 
   // One neighbour of a vertex with its coordinates copied in: the climb reads a vertex's
   // neighbours as one contiguous run, without a second indirection to the vertex array.
@@ -142,6 +150,7 @@ class ConvexPolytope {
   std::vector<int> seeds_;
   std::vector<int> start_table_;
   Eigen::Vector3d centroid_{Eigen::Vector3d::Zero()};
+  Spine spine_;
 };
 
 }  // namespace veer::geometry

@@ -271,8 +271,8 @@ template <SupportMap A, SupportMap B>
       s.keep(sol);
     }
   } else {
-    Eigen::Vector3d d = md.centre_offset();
-    if (!(d.squaredNorm() > 0.0)) d = Eigen::Vector3d::UnitX();
+    Eigen::Vector3d d = md.spine_offset();
+    if (!(d.squaredNorm() > 0.0)) d = Eigen::Vector3d::UnitX();  // the spines meet: any direction will do
     s.push(md.support(d, hint_a, hint_b));
     sol.count = 1;
     sol.lambda[0] = 1.0;

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "veer/geometry/segment_pair.hpp"
 #include "veer/geometry/support_map.hpp"
 
 namespace veer::geometry {
@@ -55,8 +56,13 @@ class MinkowskiDifference {
   [[nodiscard]] SupportPoint rebuild(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
     return {a - to_a(b), a, b};
   }
-  /// Vector from A's core centre to B's core centre (A's frame).
-  [[nodiscard]] Eigen::Vector3d centre_offset() const { return to_a(b_.centre()) - a_.centre(); }
+  /// Shortest vector from A's spine to B's spine (A's frame; see Spine); zero when they meet.
+  [[nodiscard]] Eigen::Vector3d spine_offset() const {
+    const Spine sa = a_.spine();
+    const Spine sb = b_.spine();
+    const SegmentPairClosest c = closest_points_of_segments(sa.a, sa.b, to_a(sb.a), to_a(sb.b));
+    return c.q - c.p;
+  }
 
  private:
   const A& a_;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <concepts>
 
@@ -9,6 +10,7 @@
 #include "veer/geometry/convex_polytope.hpp"
 #include "veer/geometry/cylinder.hpp"
 #include "veer/geometry/sphere.hpp"
+#include "veer/geometry/spine.hpp"
 
 namespace veer::geometry {
 
@@ -16,12 +18,12 @@ namespace veer::geometry {
 /// `margin()` metres of the core. `support(d, hint)` returns a farthest point of the core (local
 /// frame) in direction `d` (need not be unit, may be zero); `hint` is the caller's per-shape scratch
 /// integer (the polytope keeps its last support vertex there; other maps ignore it; -1 = none).
-/// `centre()` is a point of the core (local frame), used to choose a first search direction.
+/// `spine()` is a segment along the core's length (see Spine), used to choose a first search direction.
 template <class S>
 concept SupportMap = requires(const S& s, const Eigen::Vector3d& d, int& hint) {
   { s.support(d, hint) } -> std::convertible_to<Eigen::Vector3d>;
   { s.margin() } -> std::convertible_to<double>;
-  { s.centre() } -> std::convertible_to<Eigen::Vector3d>;
+  { s.spine() } -> std::convertible_to<Spine>;
 };
 
 /// The end-disc rims of a cylinder core: circles of `radius` about the local z axis at
@@ -46,8 +48,8 @@ struct PointSupport {
   }
   /// No margin.
   [[nodiscard]] double margin() const { return 0.0; }
-  /// The origin.
-  [[nodiscard]] Eigen::Vector3d centre() const { return Eigen::Vector3d::Zero(); }
+  /// The origin (a point).
+  [[nodiscard]] Spine spine() const { return {}; }
 };
 
 /// The segment from (0, 0, -half_length) to (0, 0, +half_length): the core of a capsule.
@@ -60,8 +62,8 @@ struct SegmentSupport {
   }
   /// No margin.
   [[nodiscard]] double margin() const { return 0.0; }
-  /// The segment's midpoint (the origin).
-  [[nodiscard]] Eigen::Vector3d centre() const { return Eigen::Vector3d::Zero(); }
+  /// The segment itself.
+  [[nodiscard]] Spine spine() const { return {{0.0, 0.0, -half_length}, {0.0, 0.0, half_length}}; }
 };
 
 /// A solid cylinder along local z, centred at the origin (see Cylinder).
@@ -80,8 +82,8 @@ struct CylinderSupport {
   }
   /// No margin.
   [[nodiscard]] double margin() const { return 0.0; }
-  /// The cylinder's centre (the origin).
-  [[nodiscard]] Eigen::Vector3d centre() const { return Eigen::Vector3d::Zero(); }
+  /// The axis between the end-disc centres.
+  [[nodiscard]] Spine spine() const { return {{0.0, 0.0, -half_length}, {0.0, 0.0, half_length}}; }
   /// The end-disc rims.
   [[nodiscard]] Rim rim() const { return {radius, half_length}; }
 };
@@ -97,8 +99,17 @@ struct BoxSupport {
   }
   /// No margin.
   [[nodiscard]] double margin() const { return 0.0; }
-  /// The box's centre (the origin).
-  [[nodiscard]] Eigen::Vector3d centre() const { return Eigen::Vector3d::Zero(); }
+  /// Along the longest side, shortened at each end by half the middle side (the axis of the capsule
+  /// that spans the box's length and width; the centre for a cube).
+  [[nodiscard]] Spine spine() const {
+    const Eigen::Vector3d& h = half_extents;
+    const int longest = h.x() >= h.y() && h.x() >= h.z() ? 0 : (h.y() >= h.z() ? 1 : 2);
+    const double middle = std::max(std::min(h.x(), h.y()), std::min(std::max(h.x(), h.y()), h.z()));
+    Spine s;
+    s.b[longest] = std::max(0.0, h[longest] - middle);
+    s.a[longest] = -s.b[longest];
+    return s;
+  }
 };
 
 /// Polytopes with at most this many vertices are searched by a plain scan, larger ones by hill
@@ -126,8 +137,8 @@ struct PolytopeSupport {
   }
   /// No margin.
   [[nodiscard]] double margin() const { return 0.0; }
-  /// The mean of the vertices.
-  [[nodiscard]] Eigen::Vector3d centre() const { return polytope->centroid(); }
+  /// The polytope's spine (ConvexPolytope::spine()).
+  [[nodiscard]] Spine spine() const { return polytope->spine(); }
 };
 
 /// The support of `s` in direction `d` when `hint` answered a nearby direction last (a warm start):
@@ -161,8 +172,8 @@ struct Inflated {
   { return core.support_near(d, hint); }
   /// The core's margin plus `radius`.
   [[nodiscard]] double margin() const { return core.margin() + radius; }
-  /// The core's centre.
-  [[nodiscard]] Eigen::Vector3d centre() const { return core.centre(); }
+  /// The core's spine.
+  [[nodiscard]] Spine spine() const { return core.spine(); }
   /// The core's rims, when it has them (an inflated cylinder).
   [[nodiscard]] Rim rim() const requires HasRim<Core> { return core.rim(); }
 };
