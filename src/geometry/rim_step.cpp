@@ -19,35 +19,15 @@ constexpr int kMaxEvaluations = 8;
 // Largest step (radians): keeps Newton in the basin when the start is poor.
 constexpr double kMaxStep = 0.5;
 
-// Closest point of the hull of q[0 .. count) to the rim point p, as closest_point_to_origin over
-// q[k] - p, with the vertex and edge cases inline (they are most evaluations of the Newton loop;
-// `e` = q[1] - q[0], `ee` = |e|^2 and `inv_ee` = 1 / ee are the edge's, computed once per call).
+// Closest point of the vertex (count 1) or triangle (count 3) q[0 .. count) to the rim point p, as
+// closest_point_to_origin over w = q[k] - p (written to `w`), the vertex case inline.
 SimplexSolution closest_to(const std::array<Eigen::Vector3d, 4>& q, int count, const Eigen::Vector3d& p,
-                           const Eigen::Vector3d& e, double ee, double inv_ee, std::array<Eigen::Vector3d, 4>& w) {
-  SimplexSolution f;
-  if (count == 1 || (count == 2 && ee == 0.0)) {
+                           std::array<Eigen::Vector3d, 4>& w) {
+  if (count == 1) {
+    SimplexSolution f;
     f.count = 1;
-    f.index = {count - 1, 0, 0, 0};
-    f.lambda = {1.0, 0.0, 0.0, 0.0};
-    f.v = q[count - 1] - p;
-    return f;
-  }
-  if (count == 2) {
-    w[0] = q[0] - p;
-    w[1] = q[1] - p;
-    const double u = -w[0].dot(e) * inv_ee;
-    if (u <= 0.0 || u >= 1.0) {
-      const int i = u <= 0.0 ? 0 : 1;
-      f.count = 1;
-      f.index = {i, 0, 0, 0};
-      f.lambda = {1.0, 0.0, 0.0, 0.0};
-      f.v = w[i];
-      return f;
-    }
-    f.count = 2;
-    f.index = {0, 1, 0, 0};
-    f.lambda = {1.0 - u, u, 0.0, 0.0};
-    f.v = (1.0 - u) * w[0] + u * w[1];
+    f.lambda[0] = 1.0;
+    f.v = w[0] = q[0] - p;
     return f;
   }
   for (int i = 0; i < count; ++i) w[i] = q[i] - p;
@@ -76,6 +56,77 @@ bool triangle_interior(const std::array<Eigen::Vector3d, 4>& q, const Eigen::Vec
   return true;
 }
 
+// closest_rim_point() for one edge [q0, q0 + e] of non-zero length (most calls GJK makes): the same
+// search as the general loop below, in scalars, with the feature written out once at the end.
+RimClosest closest_rim_point_to_edge(double radius, double z, const Eigen::Vector3d& q0, const Eigen::Vector3d& e,
+                                     Eigen::Vector2d u) {
+  const double inv_ee = 1.0 / e.squaredNorm();
+  // The best evaluation: rim point, edge parameter (clamped to [0, 1]: a vertex), offset, distance.
+  Eigen::Vector3d best_p = Eigen::Vector3d::Zero();
+  Eigen::Vector3d best_d = Eigen::Vector3d::Zero();
+  double best_t = 0.0;
+  double best_sq = INFINITY;
+  int evaluations = 0;
+  int jumped_vertex = -1;  // the vertex whose rim point the last step jumped to, -1: none
+  bool last = false;
+  for (int evaluation = 1; evaluation <= kMaxEvaluations; ++evaluation) {
+    const double c = u.x();
+    const double s = u.y();
+    const Eigen::Vector3d p(radius * c, radius * s, z);
+    const Eigen::Vector3d w0 = q0 - p;
+    const double t_line = -w0.dot(e) * inv_ee;
+    const int vertex = t_line <= 0.0 ? 0 : (t_line >= 1.0 ? 1 : -1);
+    const double t = vertex == 0 ? 0.0 : (vertex == 1 ? 1.0 : t_line);
+    const Eigen::Vector3d d = w0 + t * e;  // closest edge point minus the rim point
+    const double dist_sq = d.squaredNorm();
+    if (dist_sq < best_sq) {
+      best_p = p;
+      best_d = d;
+      best_t = t;
+      best_sq = dist_sq;
+    }
+    evaluations = evaluation;
+    if (last) break;
+    // The jump to a vertex's rim point is exact when that vertex stayed the closest edge point.
+    if (jumped_vertex >= 0 && vertex == jumped_vertex) break;
+    jumped_vertex = -1;
+    Eigen::Vector2d next;
+    if (vertex >= 0) {
+      // Closest to one vertex: the rim point towards the vertex's projection (closed form).
+      next = (vertex == 0 ? q0 : Eigen::Vector3d(q0 + e)).head<2>();
+      if (!(next.squaredNorm() > 0.0)) break;  // above the centre: every rim point is as close
+      jumped_vertex = vertex;
+    } else {
+      // Newton on g/2 (see closest_rim_point in the header) along the edge's interior.
+      const double slope = -radius * (d.y() * c - d.x() * s);
+      const double et = e.y() * c - e.x() * s;
+      const double curvature = radius * radius * (1.0 - et * et * inv_ee) + radius * (d.x() * c + d.y() * s);
+      if (!(curvature > 0.0)) break;  // not locally convex in the angle: the rim is not the feature
+      const double step = std::clamp(-slope / curvature, -kMaxStep, kMaxStep);
+      next = Eigen::Vector2d(c - step * s, s + step * c);
+      last = std::abs(step) < kFinalStep;
+    }
+    const double excess = next.squaredNorm() - 1.0;
+    u = std::abs(excess) < 1e-6 ? Eigen::Vector2d(next * (1.0 - excess * (0.5 - 0.375 * excess))) : next.normalized();
+  }
+  RimClosest best;
+  best.p_rim = best_p;
+  best.distance_sq = best_sq;
+  best.evaluations = evaluations;
+  SimplexSolution& f = best.feature;
+  f.v = best_d;
+  if (best_t <= 0.0 || best_t >= 1.0) {
+    f.count = 1;
+    f.index = {best_t <= 0.0 ? 0 : 1, 0, 0, 0};
+    f.lambda = {1.0, 0.0, 0.0, 0.0};
+  } else {
+    f.count = 2;
+    f.index = {0, 1, 0, 0};
+    f.lambda = {1.0 - best_t, best_t, 0.0, 0.0};
+  }
+  return best;
+}
+
 }  // namespace
 
 RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Vector3d, 4>& q, int count,
@@ -90,6 +141,11 @@ RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Ve
   // dt^3 / 3 and so keeps the quadratic convergence.
   if (!(u.squaredNorm() > 0.0)) u = Eigen::Vector2d::UnitX();
   u.normalize();
+  if (count == 2) {
+    const Eigen::Vector3d e = q[1] - q[0];
+    if (e.squaredNorm() > 0.0) return closest_rim_point_to_edge(radius, z, q[0], e, u);
+    count = 1;  // both ends coincide: a vertex
+  }
   RimClosest best;
   best.distance_sq = INFINITY;
   bool last = false;
@@ -126,9 +182,6 @@ RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Ve
     }
   }
   bool pre_jumped = jumped.count != 0;
-  const Eigen::Vector3d edge = count == 2 ? Eigen::Vector3d(q[1] - q[0]) : Eigen::Vector3d::Zero();
-  const double edge_sq = edge.squaredNorm();
-  const double inv_edge_sq = edge_sq > 0.0 ? 1.0 / edge_sq : 0.0;
   for (int evaluation = 1; evaluation <= kMaxEvaluations; ++evaluation) {
     const double c = u.x();
     const double s = u.y();
@@ -144,7 +197,7 @@ RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Ve
       break;
     }
     std::array<Eigen::Vector3d, 4> w;
-    const SimplexSolution f = closest_to(q, count, p, edge, edge_sq, inv_edge_sq, w);
+    const SimplexSolution f = closest_to(q, count, p, w);
     const double dist_sq = f.v.squaredNorm();
     if (dist_sq < best.distance_sq) {
       best.p_rim = p;
@@ -176,13 +229,14 @@ RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Ve
       if (!(next.squaredNorm() > 0.0)) break;  // plane parallel to the disc: every rim point is as close
       jumped = f;
     } else {
-      // Closest to an edge: Newton on g/2 with D = -f.v, P' = radius * tangent, P'' = -radius * radial.
+      // Closest to an edge of the triangle: Newton on g/2 with D = -f.v, P' = radius * tangent,
+      // P'' = -radius * radial (closest_rim_point_to_edge() is the same step for a lone edge).
       const Eigen::Vector3d tangent(-s, c, 0.0);
       const double slope = -radius * f.v.dot(tangent);
       // P'ᵀ(I - J)P': the part of P' that moves away from the edge.
-      const Eigen::Vector3d e = count == 2 ? edge : Eigen::Vector3d(w[f.index[1]] - w[f.index[0]]);
+      const Eigen::Vector3d e = w[f.index[1]] - w[f.index[0]];
       const double et = e.dot(tangent);
-      const double bend = radius * radius * (1.0 - et * et * (count == 2 ? inv_edge_sq : 1.0 / e.squaredNorm()));
+      const double bend = radius * radius * (1.0 - et * et / e.squaredNorm());
       const double curvature = bend + radius * f.v.dot(Eigen::Vector3d(c, s, 0.0));
       // Not locally convex in the angle: the rim is not where the closest point is.
       if (!(curvature > 0.0)) break;
@@ -200,15 +254,27 @@ RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Ve
 
 bool closest_side_point(double radius, double half_length, const std::array<Eigen::Vector3d, 4>& q, int count,
                         Eigen::Vector3d& p_side) {
-  std::array<Eigen::Vector3d, 4> flat;
-  for (int i = 0; i < count; ++i) flat[i] = {q[i].x(), q[i].y(), 0.0};
-  const SimplexSolution f = closest_point_to_origin(flat, count);
-  const double rho_sq = f.v.squaredNorm();
-  if (!(rho_sq > radius * radius)) return false;
+  // The projection's point closest to the axis (xy) and the height above it (z, by the same weights).
+  Eigen::Vector2d xy;
   double z = 0.0;
-  for (int k = 0; k < f.count; ++k) z += f.lambda[k] * q[f.index[k]].z();
+  const Eigen::Vector2d e = count == 2 ? Eigen::Vector2d((q[1] - q[0]).head<2>()) : Eigen::Vector2d::Zero();
+  const double ee = e.squaredNorm();
+  if (ee > 0.0) {
+    // An edge (most calls): the closest point of a 2-D segment, inline.
+    const double t = std::clamp(-q[0].head<2>().dot(e) / ee, 0.0, 1.0);
+    xy = q[0].head<2>() + t * e;
+    z = q[0].z() + t * (q[1].z() - q[0].z());
+  } else {
+    std::array<Eigen::Vector3d, 4> flat;
+    for (int i = 0; i < count; ++i) flat[i] = {q[i].x(), q[i].y(), 0.0};
+    const SimplexSolution f = closest_point_to_origin(flat, count);
+    xy = f.v.head<2>();
+    for (int k = 0; k < f.count; ++k) z += f.lambda[k] * q[f.index[k]].z();
+  }
+  const double rho_sq = xy.squaredNorm();
+  if (!(rho_sq > radius * radius)) return false;
   const double s = radius / std::sqrt(rho_sq);
-  p_side = {s * f.v.x(), s * f.v.y(), std::clamp(z, -half_length, half_length)};
+  p_side = {s * xy.x(), s * xy.y(), std::clamp(z, -half_length, half_length)};
   return true;
 }
 

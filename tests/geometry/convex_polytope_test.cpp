@@ -23,7 +23,8 @@ ConvexPolytope unit_cube() {
 ConvexPolytope cuboid(const Eigen::Vector3d& size, const Eigen::Matrix3d& R, const Eigen::Vector3d& centre) {
   const ConvexPolytope cube = unit_cube();
   std::vector<Eigen::Vector3d> v;
-  for (const auto& c : cube.vertices()) v.push_back(centre + R * (c - Eigen::Vector3d::Constant(0.5)).cwiseProduct(size));
+  for (const auto& c : cube.vertices())
+    v.push_back(centre + R * (c - Eigen::Vector3d::Constant(0.5)).cwiseProduct(size));
   return {v, {cube.triangles().begin(), cube.triangles().end()}};
 }
 
