@@ -71,17 +71,6 @@ struct DistanceResult {
 
 namespace detail {
 
-// True when the rotation and translation of X hold only finite numbers (the constant last row of
-// an isometry is never read). x * 0 is 0 for finite x and NaN otherwise, so one sum decides.
-inline bool pose_is_finite(const Eigen::Isometry3d& X) {
-  const double* m = X.data();  // column-major 4x4
-  double zero = 0.0;
-  for (int c = 0; c < 4; ++c) {
-    for (int r = 0; r < 3; ++r) zero += m[4 * c + r] * 0.0;
-  }
-  return zero == 0.0;
-}
-
 // Conservative result for non-finite input: the pair counts as deeply penetrating.
 inline DistanceResult invalid_input() { return DistanceResult{}; }
 
@@ -169,7 +158,8 @@ bool cylinder_step(const Rim& rim, const MinkowskiDifference<A, B>& md, GjkSimpl
     for (int j = 0; j < m; ++j) repeated = repeated || set[j] == other[k];
     if (repeated) continue;
     set[m] = other[k];
-    q[m] = kRimIsA ? md.to_a(other[k]) : md.to_b(other[k]);
+    // In A's frame B's point is a - w (as w = a - b_A): no rotation needed.
+    q[m] = kRimIsA ? Eigen::Vector3d(s.a[k] - s.w[k]) : md.to_b(other[k]);
     ++m;
   }
   if (memo.same_as_last(set, m)) return false;
@@ -247,8 +237,8 @@ template <SupportMap A, SupportMap B>
 [[nodiscard]] DistanceResult distance(const A& a, const Eigen::Isometry3d& X_WA, const B& b,
                                       const Eigen::Isometry3d& X_WB, const DistanceOptions& options,
                                       DistanceCache& cache) {
-  if (!detail::pose_is_finite(X_WA) || !detail::pose_is_finite(X_WB)) return detail::invalid_input();
   const MinkowskiDifference<A, B> md(a, b, X_WA, X_WB);
+  if (!md.relative_pose_is_finite()) return detail::invalid_input();
   const double margin = a.margin() + b.margin();
   const double abs_tol = options.absolute_tolerance;
   const double rel_tol = options.relative_tolerance;
@@ -374,8 +364,9 @@ template <SupportMap A, SupportMap B>
   Eigen::Vector3d p_A = Eigen::Vector3d::Zero();
   for (int k = 0; k < s.n; ++k) p_A += sol.lambda[k] * s.a[k];
   const Eigen::Vector3d p_B = p_A - sol.v;
-  r.p_WA = X_WA * Eigen::Vector3d(p_A + a.margin() * normal);
-  r.p_WB = X_WA * Eigen::Vector3d(p_B - b.margin() * normal);
+  // (Margins are often zero and known at compile time: x + 0 * n is not folded away for doubles.)
+  r.p_WA = X_WA * (a.margin() == 0.0 ? p_A : Eigen::Vector3d(p_A + a.margin() * normal));
+  r.p_WB = X_WA * (b.margin() == 0.0 ? p_B : Eigen::Vector3d(p_B - b.margin() * normal));
   r.normal_W = R_WA * normal;
   r.upper_bound = v_norm - margin;
   r.lower_bound = lower - margin;

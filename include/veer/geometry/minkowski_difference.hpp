@@ -30,6 +30,16 @@ class MinkowskiDifference {
     p_AB_.noalias() = R_AW * (X_WB.translation() - X_WA.translation());
   }
 
+  /// True when B's pose relative to A holds only finite numbers, which is so exactly when both
+  /// poses given to the constructor are finite (a NaN or infinity in either makes some entry of the
+  /// products that form it NaN or infinite, never finite; an isometry's constant last row is never read).
+  [[nodiscard]] bool relative_pose_is_finite() const {
+    // x * 0 is 0 for finite x and NaN otherwise, so one sum decides.
+    double zero = 0.0;
+    for (int k = 0; k < 9; ++k) zero += R_AB_.data()[k] * 0.0;
+    for (int k = 0; k < 3; ++k) zero += p_AB_[k] * 0.0;
+    return zero == 0.0;
+  }
   /// Support point of A ⊖ B in direction `d` (A's frame, need not be unit): the support of A along d
   /// minus the support of B along -d. `hint_a` and `hint_b` are the maps' hints (see SupportMap).
   [[nodiscard]] SupportPoint support(const Eigen::Vector3d& d, int& hint_a, int& hint_b) const {
