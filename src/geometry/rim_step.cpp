@@ -10,10 +10,11 @@
 namespace veer::geometry {
 namespace {
 
-// Newton steps below this (radians) are final: the next error is of the order of its square,
-// far below what GJK's tolerance resolves on the rim (1e-10 rad on a 0.2 m rim is 2e-11 m along
-// the rim, which changes the distance only at second order).
-constexpr double kFinalStep = 1e-3;
+// Newton steps below this (radians) are final: the error they leave is of the order of their square
+// (1e-4 rad), which changes the distance only at second order (radius * 1e-8 / 2: 3e-10 m on a
+// 0.06 m rim). Where that is more than GJK's tolerance (rims over about 0.2 m), GJK's duality gap
+// sees it and iterates once more: the step only has to be close, GJK proves the answer.
+constexpr double kFinalStep = 1e-2;
 // Bounded work: from GJK's estimate Newton needs 2-4 steps; more means the rim is not the feature.
 constexpr int kMaxEvaluations = 8;
 // Largest step (radians): keeps Newton in the basin when the start is poor.
