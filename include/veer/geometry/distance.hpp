@@ -140,7 +140,9 @@ struct CylinderStepMemo {
 template <bool kRimIsA, SupportMap A, SupportMap B>
 bool cylinder_step(const Rim& rim, const MinkowskiDifference<A, B>& md, GjkSimplex& s, SimplexSolution& sol,
                    CylinderStepMemo& memo) {
-  constexpr int kMaxTries = 8;
+  // Bounded work per query. Near-touching queries on large hulls need 9-16 tries (one per feature
+  // GJK passes on the way); with fewer, the rest of the query falls back to GJK's linear approach.
+  constexpr int kMaxTries = 16;
   if (memo.tries >= kMaxTries || s.n > 3) return false;
   const std::array<Eigen::Vector3d, 4>& cyl = kRimIsA ? s.a : s.b;
   const std::array<Eigen::Vector3d, 4>& other = kRimIsA ? s.b : s.a;
