@@ -388,6 +388,22 @@ TEST(Distance, NonFinitePoseIsReportedNotPropagated) {
   EXPECT_TRUE(r.p_WA.allFinite());
   bad.translation().x() = std::numeric_limits<double>::infinity();
   EXPECT_EQ(query(Sphere{0.1}, bad, Sphere{0.1}, Isometry3d::Identity()).status, DistanceStatus::kInvalidInput);
+  // Any one non-finite entry of either pose's rotation or translation, of a turned pose (so no
+  // entry is multiplied only by zeros), is caught.
+  const Isometry3d turned = at({0.3, -0.2, 0.5}, Eigen::AngleAxisd(0.4, Vector3d(1, 2, 3).normalized()));
+  for (const double value : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                             -std::numeric_limits<double>::infinity()}) {
+    for (int entry = 0; entry < 12; ++entry) {
+      for (const bool on_a : {true, false}) {
+        Isometry3d X = turned;
+        X.matrix()(entry % 3, entry / 3) = value;
+        const DistanceResult one = on_a ? query(Cylinder{0.06, 0.35}, X, Box{{0.1, 0.2, 0.3}}, Isometry3d::Identity())
+                                        : query(Cylinder{0.06, 0.35}, Isometry3d::Identity(), Box{{0.1, 0.2, 0.3}}, X);
+        EXPECT_EQ(one.status, DistanceStatus::kInvalidInput)
+            << "entry " << entry << " value " << value << " on A " << on_a;
+      }
+    }
+  }
 }
 
 TEST(Validate, RejectsUnusableShapes) {

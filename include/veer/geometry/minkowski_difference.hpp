@@ -30,9 +30,9 @@ class MinkowskiDifference {
     p_AB_.noalias() = R_AW * (X_WB.translation() - X_WA.translation());
   }
 
-  /// True when B's pose relative to A holds only finite numbers, which is so exactly when both
-  /// poses given to the constructor are finite (a NaN or infinity in either makes some entry of the
-  /// products that form it NaN or infinite, never finite; an isometry's constant last row is never read).
+  /// True when B's pose relative to A holds only finite numbers. A NaN or infinity in either pose
+  /// given to the constructor makes some entry of the products that form it NaN or infinite (never
+  /// finite again), so this also checks both poses (an isometry's constant last row is never read).
   [[nodiscard]] bool relative_pose_is_finite() const {
     // x * 0 is 0 for finite x and NaN otherwise, so one sum decides.
     double zero = 0.0;
