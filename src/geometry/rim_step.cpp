@@ -57,6 +57,33 @@ bool triangle_interior(const std::array<Eigen::Vector3d, 4>& q, const Eigen::Vec
   return true;
 }
 
+// One Newton step on g/2 (see closest_rim_point in the header) while the closest point of the other
+// feature lies inside an edge `e` (inv_ee = 1 / |e|^2): D = -d, with `d` that point minus the rim
+// point r (c, s, z), P' = r * tangent, P'' = -r * radial. Writes the next direction (not unit) and
+// whether the step is final; false when g is not locally convex in the angle (the rim is not where
+// the closest point is).
+bool edge_newton_step(double radius, const Eigen::Vector2d& u, const Eigen::Vector3d& d, const Eigen::Vector3d& e,
+                      double inv_ee, Eigen::Vector2d& next, bool& last) {
+  const double c = u.x();
+  const double s = u.y();
+  const double slope = -radius * (d.y() * c - d.x() * s);
+  // P'ᵀ(I - J)P': the part of P' that moves away from the edge.
+  const double et = e.y() * c - e.x() * s;
+  const double curvature = radius * radius * (1.0 - et * et * inv_ee) + radius * (d.x() * c + d.y() * s);
+  if (!(curvature > 0.0)) return false;
+  const double step = std::clamp(-slope / curvature, -kMaxStep, kMaxStep);
+  next = Eigen::Vector2d(c - step * s, s + step * c);
+  last = std::abs(step) < kFinalStep;
+  return true;
+}
+
+// `next` scaled to unit length. Newton's late steps leave |next| within 1e-6 of 1: a series for
+// 1/sqrt (error below 1e-18) spares the square root and division there.
+Eigen::Vector2d unit_direction(const Eigen::Vector2d& next) {
+  const double excess = next.squaredNorm() - 1.0;
+  return std::abs(excess) < 1e-6 ? Eigen::Vector2d(next * (1.0 - excess * (0.5 - 0.375 * excess))) : next.normalized();
+}
+
 // closest_rim_point() for one edge [q0, q0 + e] of non-zero length (most calls GJK makes): the same
 // search as the general loop below, in scalars, with the feature written out once at the end.
 RimClosest closest_rim_point_to_edge(double radius, double z, const Eigen::Vector3d& q0, const Eigen::Vector3d& e,
@@ -97,18 +124,10 @@ RimClosest closest_rim_point_to_edge(double radius, double z, const Eigen::Vecto
       next = (vertex == 0 ? q0 : Eigen::Vector3d(q0 + e)).head<2>();
       if (!(next.squaredNorm() > 0.0)) break;  // above the centre: every rim point is as close
       jumped_vertex = vertex;
-    } else {
-      // Newton on g/2 (see closest_rim_point in the header) along the edge's interior.
-      const double slope = -radius * (d.y() * c - d.x() * s);
-      const double et = e.y() * c - e.x() * s;
-      const double curvature = radius * radius * (1.0 - et * et * inv_ee) + radius * (d.x() * c + d.y() * s);
-      if (!(curvature > 0.0)) break;  // not locally convex in the angle: the rim is not the feature
-      const double step = std::clamp(-slope / curvature, -kMaxStep, kMaxStep);
-      next = Eigen::Vector2d(c - step * s, s + step * c);
-      last = std::abs(step) < kFinalStep;
+    } else if (!edge_newton_step(radius, u, d, e, inv_ee, next, last)) {
+      break;
     }
-    const double excess = next.squaredNorm() - 1.0;
-    u = std::abs(excess) < 1e-6 ? Eigen::Vector2d(next * (1.0 - excess * (0.5 - 0.375 * excess))) : next.normalized();
+    u = unit_direction(next);
   }
   RimClosest best;
   best.p_rim = best_p;
@@ -230,25 +249,11 @@ RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Ve
       if (!(next.squaredNorm() > 0.0)) break;  // plane parallel to the disc: every rim point is as close
       jumped = f;
     } else {
-      // Closest to an edge of the triangle: Newton on g/2 with D = -f.v, P' = radius * tangent,
-      // P'' = -radius * radial (closest_rim_point_to_edge() is the same step for a lone edge).
-      const Eigen::Vector3d tangent(-s, c, 0.0);
-      const double slope = -radius * f.v.dot(tangent);
-      // P'ᵀ(I - J)P': the part of P' that moves away from the edge.
+      // Closest to an edge of the triangle: the same Newton step as for a lone edge.
       const Eigen::Vector3d e = w[f.index[1]] - w[f.index[0]];
-      const double et = e.dot(tangent);
-      const double bend = radius * radius * (1.0 - et * et / e.squaredNorm());
-      const double curvature = bend + radius * f.v.dot(Eigen::Vector3d(c, s, 0.0));
-      // Not locally convex in the angle: the rim is not where the closest point is.
-      if (!(curvature > 0.0)) break;
-      const double step = std::clamp(-slope / curvature, -kMaxStep, kMaxStep);
-      next = u + step * Eigen::Vector2d(-s, c);
-      last = std::abs(step) < kFinalStep;
+      if (!edge_newton_step(radius, u, f.v, e, 1.0 / e.squaredNorm(), next, last)) break;
     }
-    // Newton's late steps leave |next| within 1e-6 of 1: a series for 1/sqrt (error below 1e-18)
-    // spares the square root and division there.
-    const double excess = next.squaredNorm() - 1.0;
-    u = std::abs(excess) < 1e-6 ? Eigen::Vector2d(next * (1.0 - excess * (0.5 - 0.375 * excess))) : next.normalized();
+    u = unit_direction(next);
   }
   return best;
 }
