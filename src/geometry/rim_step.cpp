@@ -10,11 +10,12 @@
 namespace veer::geometry {
 namespace {
 
-// Newton steps below this (radians) are final: the error they leave is of the order of their square
-// (1e-4 rad), which changes the distance only at second order (radius * 1e-8 / 2: 3e-10 m on a
-// 0.06 m rim). Where that is more than GJK's tolerance (rims over about 0.2 m), GJK's duality gap
-// sees it and iterates once more: the step only has to be close, GJK proves the answer.
-constexpr double kFinalStep = 1e-2;
+// Steps below this (radians) are final. The step is Halley's (cubic convergence), so the error it
+// leaves is of the order of its cube (1e-5 rad), which changes the distance only at second order
+// (radius * 1e-10 / 2: 3e-12 m on a 0.06 m rim). Where that is more than GJK's tolerance (rims over
+// about 20 m), GJK's duality gap sees it and iterates once more: the step only has to be close,
+// GJK proves the answer.
+constexpr double kFinalStep = 2e-2;
 // Bounded work: from GJK's estimate Newton needs 2-4 steps; more means the rim is not the feature.
 constexpr int kMaxEvaluations = 8;
 // Largest step (radians): keeps Newton in the basin when the start is poor.
@@ -57,11 +58,12 @@ bool triangle_interior(const std::array<Eigen::Vector3d, 4>& q, const Eigen::Vec
   return true;
 }
 
-// One Newton step on g/2 (see closest_rim_point in the header) while the closest point of the other
+// One Halley step on g/2 (see closest_rim_point in the header) while the closest point of the other
 // feature lies inside an edge `e` (inv_ee = 1 / |e|^2): D = -d, with `d` that point minus the rim
-// point r (c, s, z), P' = r * tangent, P'' = -r * radial. Writes the next direction (not unit) and
-// whether the step is final; false when g is not locally convex in the angle (the rim is not where
-// the closest point is).
+// point r (c, s, z), P' = r * tangent, P'' = -r * radial. On a fixed edge the third derivative costs
+// a few products more than Newton's step and gains an order of convergence. Writes the next
+// direction (not unit) and whether the step is final; false when g is not locally convex in the
+// angle (the rim is not where the closest point is).
 bool edge_newton_step(double radius, const Eigen::Vector2d& u, const Eigen::Vector3d& d, const Eigen::Vector3d& e,
                       double inv_ee, Eigen::Vector2d& next, bool& last) {
   const double c = u.x();
@@ -71,7 +73,15 @@ bool edge_newton_step(double radius, const Eigen::Vector2d& u, const Eigen::Vect
   const double et = e.y() * c - e.x() * s;
   const double curvature = radius * radius * (1.0 - et * et * inv_ee) + radius * (d.x() * c + d.y() * s);
   if (!(curvature > 0.0)) return false;
-  const double step = std::clamp(-slope / curvature, -kMaxStep, kMaxStep);
+  // g'''/2 = 3 r^2 (e·tangent)(e·radial) / |e|^2 - slope. Halley's step is Newton's, -slope / g'',
+  // divided by 1 + newton g''' / (2 g''), written over one division; Newton's where that factor is
+  // far from 1 (a poor start).
+  const double er = e.x() * c + e.y() * s;
+  const double third = 3.0 * radius * radius * et * er * inv_ee - slope;
+  const double cc = curvature * curvature;
+  const double halley = cc - 0.5 * slope * third;  // g''^2 times that factor
+  const bool near = halley > 0.5 * cc && halley < 2.0 * cc;
+  const double step = std::clamp(-slope * (near ? curvature : 1.0) / (near ? halley : curvature), -kMaxStep, kMaxStep);
   next = Eigen::Vector2d(c - step * s, s + step * c);
   last = std::abs(step) < kFinalStep;
   return true;

@@ -244,6 +244,25 @@ TEST(Distance, IsSymmetricAndInvariantUnderCommonMotion) {
   }
 }
 
+TEST(Distance, CylinderPairsConvergeToTheTolerance) {
+  // Two curved shapes: GJK's chords stop decreasing |v| before the gap closes, and the query must
+  // not give up there (the cylinder step takes over) but prove its answer to the tolerance.
+  constexpr unsigned kSeed = 77;
+  std::mt19937 rng(kSeed);
+  int separated = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Isometry3d X_WA = test::random_pose(rng, 0.3);
+    const Isometry3d X_WB = test::random_pose(rng, 0.3);
+    const DistanceResult r = query(Cylinder{0.06, 0.35}, X_WA, Cylinder{0.05, 0.2}, X_WB);
+    if (r.distance <= 0.0) continue;
+    ++separated;
+    EXPECT_EQ(r.status, DistanceStatus::kSeparated) << "seed " << kSeed << " case " << k;
+    EXPECT_LE(r.upper_bound - r.lower_bound, 1e-9) << "seed " << kSeed << " case " << k;
+    expect_consistent(r);
+  }
+  EXPECT_GT(separated, 1500);
+}
+
 TEST(Distance, WarmStartGivesTheColdAnswer) {
   constexpr unsigned kSeed = 19;
   std::mt19937 rng(kSeed);

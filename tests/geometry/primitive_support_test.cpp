@@ -2,6 +2,7 @@
 // sampled point of the shape may reach further in the query direction.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -109,6 +110,57 @@ TEST(SupportMapSpine, IsTheAxisOfTheCoreLengthwise) {
   const Spine cube = support_map(Box::from_size({0.3, 0.3, 0.3})).spine();
   EXPECT_EQ(cube.a, Eigen::Vector3d::Zero());
   EXPECT_EQ(cube.b, Eigen::Vector3d::Zero());
+}
+
+// The closest point p of a convex set X to q is the point of X with (q - p)·(x - p) <= 0 for every x
+// in X (unique). A linear function's maximum over a convex set is reached at its extreme points, so
+// checking them suffices: the cylinder's dense rim samples, the box's corners, the segment's ends.
+template <class Core>
+void expect_nearest_point(const Core& core, const std::vector<Eigen::Vector3d>& extremes, const Eigen::Vector3d& q,
+                          double slack, bool inside) {
+  const Eigen::Vector3d p = core.closest_point(q);
+  if (inside) {
+    EXPECT_EQ(p, q) << "seed " << kSeed << " q " << q.transpose();
+    return;
+  }
+  double worst = -INFINITY;
+  for (const Eigen::Vector3d& x : extremes) worst = std::max(worst, (q - p).dot(x - p));
+  EXPECT_LE(worst, slack * (q - p).norm()) << "seed " << kSeed << " q " << q.transpose();
+}
+
+TEST(SupportMapClosestPoint, IsTheNearestPointOfTheCore) {
+  std::mt19937 rng(kSeed);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  const Cylinder cylinder{0.06, 0.35};
+  const CylinderSupport cyl = support_map(cylinder);
+  // Rim samples every 0.1 degrees: a chord misses the circle by r (1 - cos(0.05 deg)) < 3e-8 m.
+  const std::vector<Eigen::Vector3d> rims = cylinder_rims(cylinder, 3600);
+  const BoxSupport box = support_map(Box::from_size({0.2, 0.6, 0.4}));
+  std::vector<Eigen::Vector3d> corners;
+  for (int k = 0; k < 8; ++k) {
+    corners.push_back(
+        box.half_extents.cwiseProduct(Eigen::Vector3d(k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0)));
+  }
+  const auto capsule = support_map(Capsule{0.05, 0.4});
+  const std::vector<Eigen::Vector3d> ends{{0, 0, -0.2}, {0, 0, 0.2}};
+  int inside_cylinder = 0;
+  int inside_box = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Eigen::Vector3d q(u(rng), u(rng), u(rng));
+    const bool in_cyl = q.head<2>().norm() <= 0.06 && std::abs(q.z()) <= 0.175;
+    expect_nearest_point(cyl, rims, q, 3e-8, in_cyl);
+    const bool in_box = (q.cwiseAbs() - box.half_extents).maxCoeff() <= 0.0;
+    expect_nearest_point(box, corners, q, 1e-15, in_box);
+    expect_nearest_point(capsule, ends, q, 1e-15, false);
+    inside_cylinder += in_cyl;
+    inside_box += in_box;
+  }
+  EXPECT_GT(inside_cylinder, 0);
+  EXPECT_GT(inside_box, 0);
+  // On the axis, on the rim and on an end disc.
+  EXPECT_EQ(cyl.closest_point({0, 0, 1}), Eigen::Vector3d(0, 0, 0.175));
+  EXPECT_TRUE(cyl.closest_point({0.3, 0.4, -1}).isApprox(Eigen::Vector3d(0.036, 0.048, -0.175)));
+  EXPECT_EQ(cyl.closest_point({0.03, 0, 1}), Eigen::Vector3d(0.03, 0, 0.175));
 }
 
 }  // namespace

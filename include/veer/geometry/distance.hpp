@@ -170,7 +170,17 @@ bool cylinder_step(const Rim& rim, const MinkowskiDifference<A, B>& md, GjkSimpl
   ++memo.tries;
   Eigen::Vector3d p_cyl;    // the cylinder's candidate closest point, its own frame
   SimplexSolution feature;  // closest point of F to p_cyl, over q[k] - p_cyl
-  if (one_rim) {
+  if (m == 1) {
+    // A single vertex: the cylinder's nearest point in closed form (it may lie on a rim, the lateral
+    // surface or an end disc).
+    p_cyl = closest_point_of_cylinder(rim, q[0]);
+    // Inside: the shapes overlap, and EPA needs GJK's own support points to start from.
+    if (p_cyl == q[0]) return false;
+    feature.count = 1;
+    feature.index = {0, 0, 0, 0};
+    feature.lambda = {1.0, 0.0, 0.0, 0.0};
+    feature.v = q[0] - p_cyl;
+  } else if (one_rim) {
     // Start Newton from the angle of the current witness on the rim.
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
     for (int k = 0; k < sol.count; ++k) p += sol.lambda[k] * cyl[sol.index[k]];
@@ -229,6 +239,37 @@ bool try_cylinder_step(const A& a, const B& b, const MinkowskiDifference<A, B>& 
   return false;
 }
 
+// A cold start's first point of A ⊖ B moved closer to the origin: the point of A nearest to B's
+// support point (when A's core has a closest point in closed form), then the point of B nearest to
+// that (likewise). Any pair of points of the two shapes is a valid GJK start, and the nearest pair
+// to one vertex points along the final normal far better than a pair of support points: 15-20 %
+// fewer iterations on a cylinder against a hull.
+// A move to within `contact` metres of the origin is not made: the shapes then touch or overlap,
+// and EPA needs GJK's own support points to start from.
+template <SupportMap A, SupportMap B>
+void project_first_point(const A& a, const B& b, const MinkowskiDifference<A, B>& md, double contact, GjkSimplex& s) {
+  const double contact_sq = contact * contact;
+  if constexpr (HasClosestPoint<A>) {
+    const Eigen::Vector3d q = s.a[0] - s.w[0];  // B's point, A's frame
+    const Eigen::Vector3d p = a.closest_point(q);
+    const Eigen::Vector3d w = p - q;
+    const double ww = w.squaredNorm();
+    if (ww < s.w[0].squaredNorm() && ww > contact_sq) {
+      s.a[0] = p;
+      s.w[0] = w;
+    }
+  }
+  if constexpr (HasClosestPoint<B>) {
+    const Eigen::Vector3d p = b.closest_point(md.to_b(s.a[0]));
+    const SupportPoint moved = md.rebuild(s.a[0], p);
+    const double ww = moved.w.squaredNorm();
+    if (ww < s.w[0].squaredNorm() && ww > contact_sq) {
+      s.b[0] = p;
+      s.w[0] = moved.w;
+    }
+  }
+}
+
 }  // namespace detail
 
 /// Distance between two support maps placed in the world (X_WA, X_WB: poses of their frames in W)
@@ -266,6 +307,7 @@ template <SupportMap A, SupportMap B>
     Eigen::Vector3d d = md.spine_offset();
     if (!(d.squaredNorm() > 0.0)) d = Eigen::Vector3d::UnitX();  // the spines meet: any direction will do
     s.push(md.support(d, hint_a, hint_b));
+    detail::project_first_point(a, b, md, abs_tol, s);
     sol.count = 1;
     sol.lambda[0] = 1.0;
     sol.v = s.w[0];
@@ -309,8 +351,17 @@ template <SupportMap A, SupportMap B>
     s.push(p);
     SimplexSolution next = s.solve(true);
     // Stall: GJK strictly decreases |v| in exact arithmetic; no decrease means rounding dominates.
-    // Keep the previous simplex: its |v| and the lower bound are still proven bounds.
+    // On a curved surface that happens while the gap is still open (chords of a rim close in only
+    // linearly), and the cylinder step with the new point may still decrease |v|: try it on a copy.
+    // Otherwise keep the previous simplex: its |v| and the lower bound are still proven bounds.
     if (!(next.v.squaredNorm() < vv)) {
+      detail::GjkSimplex trial = s;
+      trial.keep(next);
+      if (detail::try_cylinder_step(a, b, md, trial, next, rim_memo) && next.v.squaredNorm() < vv) {
+        s = trial;
+        sol = next;
+        continue;
+      }
       s.pop();
       end = End::kStall;
       break;

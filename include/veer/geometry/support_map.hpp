@@ -34,10 +34,26 @@ struct Rim {
   double half_length{0.0};  ///< metres, |z| of the end discs
 };
 
+/// The point of the solid cylinder bounded by `rim` nearest to `q` (local frame, metres): q pulled
+/// radially onto the lateral surface when outside it and clamped between the end discs.
+[[nodiscard]] inline Eigen::Vector3d closest_point_of_cylinder(const Rim& rim, const Eigen::Vector3d& q) {
+  const double radial_sq = q.x() * q.x() + q.y() * q.y();
+  const double s = radial_sq > rim.radius * rim.radius ? rim.radius / std::sqrt(radial_sq) : 1.0;
+  return {s * q.x(), s * q.y(), std::clamp(q.z(), -rim.half_length, rim.half_length)};
+}
+
 /// Support maps whose core is a cylinder: `rim()` describes its end-disc rims.
 template <class S>
 concept HasRim = requires(const S& s) {
   { s.rim() } -> std::same_as<Rim>;
+};
+
+/// Support maps whose core has a closed-form closest point: `closest_point(q)` is the point of the
+/// core nearest to `q` (both local frame, metres; `q` itself when inside). GJK projects its first
+/// support point with it, which starts the search from a far better direction than a support pair.
+template <class S>
+concept HasClosestPoint = requires(const S& s, const Eigen::Vector3d& q) {
+  { s.closest_point(q) } -> std::convertible_to<Eigen::Vector3d>;
 };
 
 /// The single point at the local origin: the core of a sphere.
@@ -64,6 +80,10 @@ struct SegmentSupport {
   [[nodiscard]] double margin() const { return 0.0; }
   /// The segment itself.
   [[nodiscard]] Spine spine() const { return {{0.0, 0.0, -half_length}, {0.0, 0.0, half_length}}; }
+  /// The axis point at q's height, clamped to the segment.
+  [[nodiscard]] Eigen::Vector3d closest_point(const Eigen::Vector3d& q) const {
+    return {0.0, 0.0, std::clamp(q.z(), -half_length, half_length)};
+  }
 };
 
 /// A solid cylinder along local z, centred at the origin (see Cylinder).
@@ -86,6 +106,10 @@ struct CylinderSupport {
   [[nodiscard]] Spine spine() const { return {{0.0, 0.0, -half_length}, {0.0, 0.0, half_length}}; }
   /// The end-disc rims.
   [[nodiscard]] Rim rim() const { return {radius, half_length}; }
+  /// See closest_point_of_cylinder().
+  [[nodiscard]] Eigen::Vector3d closest_point(const Eigen::Vector3d& q) const {
+    return closest_point_of_cylinder(rim(), q);
+  }
 };
 
 /// A box centred at the origin, axis-aligned in its local frame (see Box).
@@ -109,6 +133,10 @@ struct BoxSupport {
     s.b[longest] = std::max(0.0, h[longest] - middle);
     s.a[longest] = -s.b[longest];
     return s;
+  }
+  /// q clamped to the box.
+  [[nodiscard]] Eigen::Vector3d closest_point(const Eigen::Vector3d& q) const {
+    return q.cwiseMax(-half_extents).cwiseMin(half_extents);
   }
 };
 
@@ -176,6 +204,10 @@ struct Inflated {
   [[nodiscard]] Spine spine() const { return core.spine(); }
   /// The core's rims, when it has them (an inflated cylinder).
   [[nodiscard]] Rim rim() const requires HasRim<Core> { return core.rim(); }
+  /// The core's closest point, when it has one (the margin is not included; see SupportMap).
+  [[nodiscard]] Eigen::Vector3d closest_point(const Eigen::Vector3d& q) const requires HasClosestPoint<Core> {
+    return core.closest_point(q);
+  }
 };
 
 /// `core` grown by `radius` metres (inflating an inflated map adds the radii).
@@ -205,5 +237,7 @@ template <SupportMap Core>
 static_assert(SupportMap<PointSupport> && SupportMap<SegmentSupport> && SupportMap<CylinderSupport> &&
               SupportMap<BoxSupport> && SupportMap<PolytopeSupport> && SupportMap<Inflated<CylinderSupport>>);
 static_assert(HasRim<CylinderSupport> && HasRim<Inflated<CylinderSupport>> && !HasRim<Inflated<SegmentSupport>>);
+static_assert(HasClosestPoint<Inflated<SegmentSupport>> && HasClosestPoint<CylinderSupport> &&
+              HasClosestPoint<BoxSupport> && !HasClosestPoint<PolytopeSupport>);
 
 }  // namespace veer::geometry
