@@ -11,6 +11,36 @@
 namespace veer::geometry {
 namespace {
 
+// The point of triangle (a, b, c) nearest to p, by its Voronoi regions (Ericson, Real-Time
+// Collision Detection, 2005, 5.1.5): vertex, edge or face, with barycentric weights. The triangle
+// must not be degenerate (the caller only solves triangles with a normal).
+ConvexPolytope::Feature nearest_on_triangle(const Eigen::Vector3d& p, const std::array<int, 3>& t,
+                                            std::span<const Eigen::Vector3d> v) {
+  const Eigen::Vector3d& a = v[t[0]];
+  const Eigen::Vector3d ab = v[t[1]] - a, ac = v[t[2]] - a;
+  const Eigen::Vector3d ap = p - a, bp = p - v[t[1]], cp = p - v[t[2]];
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  ConvexPolytope::Feature f;
+  auto vertex = [&f](int i) { f.count = 1, f.vertex = {i, i, i}, f.weight = {1.0, 0.0, 0.0}; };
+  auto edge = [&f](int i, int j, double s) { f.count = 2, f.vertex = {i, j, j}, f.weight = {1.0 - s, s, 0.0}; };
+  if (d1 <= 0.0 && d2 <= 0.0) return vertex(t[0]), f;
+  if (d3 >= 0.0 && d4 <= d3) return vertex(t[1]), f;
+  if (d6 >= 0.0 && d5 <= d6) return vertex(t[2]), f;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return edge(t[0], t[1], d1 / (d1 - d3)), f;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return edge(t[0], t[2], d2 / (d2 - d6)), f;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && d4 >= d3 && d5 >= d6) return edge(t[1], t[2], (d4 - d3) / ((d4 - d3) + (d5 - d6))), f;
+  const double inv = 1.0 / (va + vb + vc);
+  f.count = 3;
+  f.vertex = t;
+  f.weight = {va * inv, vb * inv, vc * inv};
+  return f;
+}
+
 void check_vertices(const std::vector<Eigen::Vector3d>& vertices) {
   if (vertices.empty()) throw InputError("convex polytope: no vertices");
   for (std::size_t i = 0; i < vertices.size(); ++i) {
@@ -41,6 +71,7 @@ ConvexPolytope::ConvexPolytope(std::vector<Eigen::Vector3d> vertices, std::vecto
     }
   }
   build_adjacency(neighbours);
+  build_triangle_fans();
 }
 
 ConvexPolytope ConvexPolytope::from_adjacency(std::vector<Eigen::Vector3d> vertices,
@@ -154,6 +185,58 @@ double ConvexPolytope::volume() const {
     six_v += vertices_[t[0]].dot(vertices_[t[1]].cross(vertices_[t[2]]));
   }
   return six_v / 6.0;
+}
+
+void ConvexPolytope::build_triangle_fans() {
+  fan_offsets_.assign(vertices_.size() + 1, 0);
+  for (const auto& t : triangles_) {
+    for (int k = 0; k < 3; ++k) ++fan_offsets_[t[k] + 1];
+  }
+  for (std::size_t i = 0; i < vertices_.size(); ++i) fan_offsets_[i + 1] += fan_offsets_[i];
+  fans_.resize(fan_offsets_.back());
+  std::vector<int> fill(fan_offsets_.begin(), fan_offsets_.end() - 1);
+  normals_.clear();
+  normals_.reserve(triangles_.size());
+  for (std::size_t j = 0; j < triangles_.size(); ++j) {
+    const auto& t = triangles_[j];
+    for (int k = 0; k < 3; ++k) fans_[fill[t[k]]++] = static_cast<int>(j);
+    const Eigen::Vector3d n = (vertices_[t[1]] - vertices_[t[0]]).cross(vertices_[t[2]] - vertices_[t[0]]);
+    const double length = n.norm();
+    normals_.push_back(length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero());
+  }
+}
+
+ConvexPolytope::Feature ConvexPolytope::nearest_feature(const Eigen::Vector3d& p, int start) const {
+  // Descent to a vertex no neighbour of which is nearer: each move is strictly nearer, so it ends;
+  // the cap only bounds the work on long walks from a poor start (the caller verifies).
+  constexpr int kMaxSteps = 16;
+  int current = start;
+  double current_d2 = (vertices_[current] - p).squaredNorm();
+  const WalkEntry* walk = walk_.data();
+  for (int step = 0; step < kMaxSteps; ++step) {
+    int next = current;
+    for (const WalkEntry *e = walk + offsets_[current], *end = walk + offsets_[current + 1]; e != end; ++e) {
+      const double dx = e->x - p.x(), dy = e->y - p.y(), dz = e->z - p.z();
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      if (d2 < current_d2) current_d2 = d2, next = e->index;
+    }
+    if (next == current) break;
+    current = next;
+  }
+  Feature feature;
+  feature.vertex = {current, current, current};
+  if (fan_offsets_.empty()) return feature;
+  // Only triangles that p lies in front of can hold the nearest point; the farthest in front is
+  // the likeliest.
+  const Eigen::Vector3d offset = p - vertices_[current];
+  int face = -1;
+  double in_front = 0.0;
+  for (int f = fan_offsets_[current]; f < fan_offsets_[current + 1]; ++f) {
+    const double s = offset.dot(normals_[fans_[f]]);
+    if (s > in_front) in_front = s, face = fans_[f];
+  }
+  if (face < 0) return feature;
+  return nearest_on_triangle(p, triangles_[face], vertices_);
 }
 
 }  // namespace veer::geometry

@@ -4,7 +4,9 @@
 
 #include <Eigen/Geometry>
 #include <limits>
+#include <random>
 
+#include "reference.hpp"
 #include "veer/error.hpp"
 
 namespace veer::geometry {
@@ -72,6 +74,49 @@ TEST(ConvexPolytope, SpineRunsAlongTheLengthLessHalfTheWidth) {
   const auto point = ConvexPolytope::from_adjacency({{1, 2, 3}}, {{}});
   EXPECT_EQ(point.spine().a, Eigen::Vector3d(1, 2, 3));
   EXPECT_EQ(point.spine().b, Eigen::Vector3d(1, 2, 3));
+}
+
+TEST(ConvexPolytope, NearestFeatureIsOnTheHullAndUsuallyTheNearest) {
+  // Against brute force over every triangle: from the support vertex towards the point (what GJK
+  // starts from) the local search must find the hull's nearest point on at least 90 % of the queries (93-97 % with this
+  // seed), and from any start it must return a point of the hull no farther than the start vertex.
+  const unsigned seed = 20261217;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> radius(0.26, 0.8);  // outside the largest semi-axis
+  std::uniform_int_distribution<int> any(0, 1 << 20);
+  for (int n : {32, 128, 512}) {
+    const ConvexPolytope hull = test::ellipsoid_polytope(rng, n, {0.05, 0.08, 0.25});
+    const auto v = hull.vertices();
+    int exact = 0;
+    constexpr int kQueries = 400;
+    for (int k = 0; k < kQueries; ++k) {
+      const Eigen::Vector3d p = radius(rng) * Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+      double brute = std::numeric_limits<double>::infinity();
+      for (const auto& t : hull.triangles())
+        brute = std::min(brute, test::point_triangle_distance(p, v[t[0]], v[t[1]], v[t[2]]));
+      const std::array<int, 2> starts{hull.support_index(p), any(rng) % hull.vertex_count()};
+      for (std::size_t which = 0; which < starts.size(); ++which) {
+        const int start = starts[which];
+        const ConvexPolytope::Feature f = hull.nearest_feature(p, start);
+        ASSERT_GE(f.count, 1);
+        ASSERT_LE(f.count, 3);
+        Eigen::Vector3d q = Eigen::Vector3d::Zero();
+        double sum = 0.0;
+        for (int j = 0; j < f.count; ++j) {
+          EXPECT_GE(f.weight[j], 0.0) << "seed " << seed << " n " << n << " query " << k;
+          q += f.weight[j] * v[f.vertex[j]];
+          sum += f.weight[j];
+        }
+        EXPECT_NEAR(sum, 1.0, 1e-12) << "seed " << seed << " n " << n << " query " << k;
+        const double found = (q - p).norm();
+        EXPECT_GE(found, brute - 1e-12) << "seed " << seed << " n " << n << " query " << k;
+        EXPECT_LE(found, (v[start] - p).norm() + 1e-12) << "seed " << seed << " n " << n << " query " << k;
+        if (which == 0 && found <= brute + 1e-12) ++exact;
+      }
+    }
+    EXPECT_GE(exact, kQueries * 9 / 10) << "seed " << seed << " n " << n;
+  }
 }
 
 TEST(ConvexPolytope, RejectsBadInput) {

@@ -101,6 +101,21 @@ class ConvexPolytope {
   /// first search direction (see Spine); not guaranteed to lie inside the hull.
   [[nodiscard]] const Spine& spine() const { return spine_; }
 
+  /// A vertex, edge or triangle of the hull and the point of it nearest to some query point, as
+  /// weights of its vertices (each in [0, 1], summing to 1).
+  struct Feature {
+    int count{1};
+    std::array<int, 3> vertex{};
+    std::array<double, 3> weight{1.0, 0.0, 0.0};
+  };
+  /// A feature of the hull near `p` (local frame) and its nearest point to `p`, found locally from
+  /// vertex `start` (a valid index): a descent over the vertex adjacency to a vertex no neighbour of
+  /// which is nearer to `p`, then the incident triangle that `p` lies farthest in front of, solved
+  /// exactly. Usually the hull's nearest feature; an estimate otherwise, for a caller that verifies
+  /// (GJK does). The vertex alone when `p` is in front of none of its triangles or the hull has
+  /// none. Touches only the vertices and triangles around the walk.
+  [[nodiscard]] Feature nearest_feature(const Eigen::Vector3d& p, int start) const;
+
   /// Enclosed volume (m^3) from the triangles; 0 for degenerate hulls.
   [[nodiscard]] double volume() const;
 
@@ -108,6 +123,7 @@ class ConvexPolytope {
   ConvexPolytope() = default;
   void build_adjacency(const std::vector<std::vector<int>>& neighbours);
   void build_spine();
+  void build_triangle_fans();
 
   // One neighbour of a vertex with its coordinates copied in: the climb reads a vertex's
   // neighbours as one contiguous run, without a second indirection to the vertex array.
@@ -145,8 +161,11 @@ class ConvexPolytope {
   std::vector<std::array<int, 3>> triangles_;
   std::vector<int> offsets_;  // CSR: neighbours of i are neighbours_[offsets_[i] .. offsets_[i+1])
   std::vector<int> neighbours_;
-  std::vector<WalkEntry> walk_;  // neighbours_ with their coordinates, same CSR offsets
-  int start_cells_{1};           // per cube-face side, see start_vertex()
+  std::vector<WalkEntry> walk_;   // neighbours_ with their coordinates, same CSR offsets
+  int start_cells_{1};            // per cube-face side, see start_vertex()
+  std::vector<int> fan_offsets_;  // CSR: triangles around vertex i are fans_[fan_offsets_[i] .. fan_offsets_[i+1])
+  std::vector<int> fans_;
+  std::vector<Eigen::Vector3d> normals_;  // unit outward normal of each triangle (zero if degenerate)
   std::vector<int> seeds_;
   std::vector<int> start_table_;
   Eigen::Vector3d centroid_{Eigen::Vector3d::Zero()};

@@ -270,6 +270,40 @@ void project_first_point(const A& a, const B& b, const MinkowskiDifference<A, B>
   }
 }
 
+// After project_first_point: the feature of a polytope nearest to the other shape's point (a local
+// walk from the support vertex) replaces the lone vertex, and the cylinder step (when one shape is a
+// cylinder) moves that shape's point to match. Any such pairs are points of A ⊖ B, so the start
+// stays valid, and it is often the exact answer. The walk solved the feature in the polytope's frame;
+// the simplex is its rigid image, so the weights carry over. Replaced only when strictly closer to
+// the origin and not within `contact`.
+template <SupportMap A, SupportMap B>
+void walk_first_point(const A& a, const B& b, const MinkowskiDifference<A, B>& md, double contact, int hint_a,
+                      int hint_b, GjkSimplex& s, SimplexSolution& sol, CylinderStepMemo& memo) {
+  GjkSimplex walked;
+  NearestFeature f;
+  if constexpr (HasNearestFeature<B>) {
+    f = b.nearest_feature(md.to_b(s.a[0]), hint_b);
+    for (int k = 0; k < f.count; ++k) walked.push(md.rebuild(s.a[0], f.point[k]));
+  } else if constexpr (HasNearestFeature<A>) {
+    f = a.nearest_feature(md.to_a(s.b[0]), hint_a);
+    for (int k = 0; k < f.count; ++k) walked.push(md.rebuild(f.point[k], s.b[0]));
+  } else {
+    return;
+  }
+  SimplexSolution nearest;
+  nearest.count = walked.n;
+  for (int k = 0; k < walked.n; ++k) {
+    nearest.index[k] = k;
+    nearest.lambda[k] = f.weight[k];
+    nearest.v += f.weight[k] * walked.w[k];
+  }
+  const double vv = nearest.v.squaredNorm();
+  if (!(vv < sol.v.squaredNorm() && vv > contact * contact)) return;
+  s = walked;
+  sol = nearest;
+  try_cylinder_step(a, b, md, s, sol, memo);
+}
+
 }  // namespace detail
 
 /// Distance between two support maps placed in the world (X_WA, X_WB: poses of their frames in W)
@@ -311,6 +345,7 @@ template <SupportMap A, SupportMap B>
     sol.count = 1;
     sol.lambda[0] = 1.0;
     sol.v = s.w[0];
+    detail::walk_first_point(a, b, md, abs_tol, hint_a, hint_b, s, sol, rim_memo);
   }
 
   enum class End { kConverged, kOverlap, kCutoff, kIterationCap, kStall } end = End::kIterationCap;

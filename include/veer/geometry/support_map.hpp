@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <concepts>
 
@@ -54,6 +55,23 @@ concept HasRim = requires(const S& s) {
 template <class S>
 concept HasClosestPoint = requires(const S& s, const Eigen::Vector3d& q) {
   { s.closest_point(q) } -> std::convertible_to<Eigen::Vector3d>;
+};
+
+/// A vertex, edge or triangle of a shape (its 1-3 vertices, local frame) and the point of it nearest
+/// to a query point, as weights of those vertices.
+struct NearestFeature {
+  int count{1};
+  std::array<Eigen::Vector3d, 3> point;
+  std::array<double, 3> weight{1.0, 0.0, 0.0};
+};
+
+/// Support maps that can find a feature near a point: `nearest_feature(q, start)` searches from
+/// vertex `start` (a support hint) for the feature nearest to `q` (local frame, metres). GJK uses it
+/// once per cold query, to replace its first support vertex by the feature nearest to the other
+/// shape's point.
+template <class S>
+concept HasNearestFeature = requires(const S& s, const Eigen::Vector3d& q, int start) {
+  { s.nearest_feature(q, start) } -> std::same_as<NearestFeature>;
 };
 
 /// The single point at the local origin: the core of a sphere.
@@ -167,6 +185,15 @@ struct PolytopeSupport {
   [[nodiscard]] double margin() const { return 0.0; }
   /// The polytope's spine (ConvexPolytope::spine()).
   [[nodiscard]] Spine spine() const { return polytope->spine(); }
+  /// ConvexPolytope::nearest_feature() from vertex `start` (vertex 0 when out of range).
+  [[nodiscard]] NearestFeature nearest_feature(const Eigen::Vector3d& q, int start) const {
+    const ConvexPolytope& p = *polytope;
+    const ConvexPolytope::Feature f = p.nearest_feature(q, start >= 0 && start < p.vertex_count() ? start : 0);
+    NearestFeature out;
+    out.count = f.count;
+    for (int k = 0; k < f.count; ++k) out.point[k] = p.vertices()[f.vertex[k]], out.weight[k] = f.weight[k];
+    return out;
+  }
 };
 
 /// The support of `s` in direction `d` when `hint` answered a nearby direction last (a warm start):
@@ -208,6 +235,11 @@ struct Inflated {
   [[nodiscard]] Eigen::Vector3d closest_point(const Eigen::Vector3d& q) const requires HasClosestPoint<Core> {
     return core.closest_point(q);
   }
+  /// The core's nearest feature, when it has one (the margin is not included; see SupportMap).
+  [[nodiscard]] NearestFeature nearest_feature(const Eigen::Vector3d& q,
+                                               int start) const requires HasNearestFeature<Core> {
+    return core.nearest_feature(q, start);
+  }
 };
 
 /// `core` grown by `radius` metres (inflating an inflated map adds the radii).
@@ -239,5 +271,7 @@ static_assert(SupportMap<PointSupport> && SupportMap<SegmentSupport> && SupportM
 static_assert(HasRim<CylinderSupport> && HasRim<Inflated<CylinderSupport>> && !HasRim<Inflated<SegmentSupport>>);
 static_assert(HasClosestPoint<Inflated<SegmentSupport>> && HasClosestPoint<CylinderSupport> &&
               HasClosestPoint<BoxSupport> && !HasClosestPoint<PolytopeSupport>);
+static_assert(HasNearestFeature<PolytopeSupport> && HasNearestFeature<Inflated<PolytopeSupport>> &&
+              !HasNearestFeature<CylinderSupport>);
 
 }  // namespace veer::geometry
