@@ -6,6 +6,7 @@ veer_add_layer(geometry
     simplex.cpp
     segment_pair.cpp
     rim_step.cpp
+    triangle_closest_point.cpp
     distance.cpp
     point_containment.cpp
   PUBLIC_DEPS Eigen3::Eigen)

@@ -7,39 +7,10 @@
 #include <string>
 
 #include "veer/error.hpp"
+#include "veer/geometry/triangle_closest_point.hpp"
 
 namespace veer::geometry {
 namespace {
-
-// The point of triangle (a, b, c) nearest to p, by its Voronoi regions (Ericson, Real-Time
-// Collision Detection, 2005, 5.1.5): vertex, edge or face, with barycentric weights. The triangle
-// must not be degenerate (the caller only solves triangles with a normal).
-ConvexPolytope::Feature nearest_on_triangle(const Eigen::Vector3d& p, const std::array<int, 3>& t,
-                                            std::span<const Eigen::Vector3d> v) {
-  const Eigen::Vector3d& a = v[t[0]];
-  const Eigen::Vector3d ab = v[t[1]] - a, ac = v[t[2]] - a;
-  const Eigen::Vector3d ap = p - a, bp = p - v[t[1]], cp = p - v[t[2]];
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  ConvexPolytope::Feature f;
-  auto vertex = [&f](int i) { f.count = 1, f.vertex = {i, i, i}, f.weight = {1.0, 0.0, 0.0}; };
-  auto edge = [&f](int i, int j, double s) { f.count = 2, f.vertex = {i, j, j}, f.weight = {1.0 - s, s, 0.0}; };
-  if (d1 <= 0.0 && d2 <= 0.0) return vertex(t[0]), f;
-  if (d3 >= 0.0 && d4 <= d3) return vertex(t[1]), f;
-  if (d6 >= 0.0 && d5 <= d6) return vertex(t[2]), f;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return edge(t[0], t[1], d1 / (d1 - d3)), f;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return edge(t[0], t[2], d2 / (d2 - d6)), f;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && d4 >= d3 && d5 >= d6) return edge(t[1], t[2], (d4 - d3) / ((d4 - d3) + (d5 - d6))), f;
-  const double inv = 1.0 / (va + vb + vc);
-  f.count = 3;
-  f.vertex = t;
-  f.weight = {va * inv, vb * inv, vc * inv};
-  return f;
-}
 
 void check_vertices(const std::vector<Eigen::Vector3d>& vertices) {
   if (vertices.empty()) throw InputError("convex polytope: no vertices");
@@ -236,7 +207,14 @@ ConvexPolytope::Feature ConvexPolytope::nearest_feature(const Eigen::Vector3d& p
     if (s > in_front) in_front = s, face = fans_[f];
   }
   if (face < 0) return feature;
-  return nearest_on_triangle(p, triangles_[face], vertices_);
+  const auto& t = triangles_[face];
+  const TriangleClosestPoint nearest = closest_point_of_triangle(p, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]]);
+  feature.count = nearest.count;
+  for (int k = 0; k < nearest.count; ++k) {
+    feature.vertex[k] = t[nearest.corner[k]];
+    feature.weight[k] = nearest.weight[k];
+  }
+  return feature;
 }
 
 }  // namespace veer::geometry

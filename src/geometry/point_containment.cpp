@@ -6,6 +6,8 @@
 #include <limits>
 #include <vector>
 
+#include "veer/geometry/triangle_closest_point.hpp"
+
 namespace veer::geometry {
 namespace {
 
@@ -14,36 +16,6 @@ double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, c
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
   return (p - (a + t * ab)).norm();
-}
-
-// Closest point of triangle abc to p by its Voronoi regions (Ericson, Real-Time Collision
-// Detection, 5.1.5); returns the distance.
-double distance_to_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                            const Eigen::Vector3d& c) {
-  const Eigen::Vector3d ab = b - a;
-  const Eigen::Vector3d ac = c - a;
-  const Eigen::Vector3d ap = p - a;
-  const double d1 = ab.dot(ap);
-  const double d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return ap.norm();
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp);
-  const double d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return bp.norm();
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return (p - (a + (d1 / (d1 - d3)) * ab)).norm();
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp);
-  const double d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return cp.norm();
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return (p - (a + (d2 / (d2 - d6)) * ac)).norm();
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
-    return (p - (b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b))).norm();
-  }
-  const double denom = 1.0 / (va + vb + vc);
-  return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
 }
 
 // Minimum over the hull edges given by the adjacency (segments and flat rings have no triangles).
@@ -139,7 +111,8 @@ double distance_to_shape(const ConvexPolytope& shape, const Eigen::Vector3d& p_S
   }
   if (inside) return 0.0;
   double best = std::numeric_limits<double>::infinity();
-  for (const auto& t : triangles) best = std::min(best, distance_to_triangle(p_S, v[t[0]], v[t[1]], v[t[2]]));
+  for (const auto& t : triangles)
+    best = std::min(best, (p_S - closest_point_of_triangle(p_S, v[t[0]], v[t[1]], v[t[2]]).point).norm());
   return best;
 }
 
