@@ -176,6 +176,80 @@ TEST(Distance, CrossedCylinders) {
   EXPECT_NEAR(end.distance, 0.02, 1e-9);
 }
 
+TEST(Distance, HullsBeyondACylinderEndMeetItsRim) {
+  // Each hull lies above the top end disc and outside the radius, so the cylinder's closest point
+  // is on the top rim: the reference is a search over the rim angle of the distance to the hull's
+  // triangles (independent of GJK and of the rim step).
+  constexpr unsigned kSeed = 23;
+  std::mt19937 rng(kSeed);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
+  std::uniform_real_distribution<double> radial(0.12, 0.2);
+  std::uniform_real_distribution<double> height(0.22, 0.3);
+  const Cylinder arm{0.06, 0.35};
+  for (int k = 0; k < 40; ++k) {
+    const ConvexPolytope hull = test::random_polytope(rng, 10, 0.03);
+    const double phi = angle(rng);
+    const double rho = radial(rng);
+    const Isometry3d X_WH = at({rho * std::cos(phi), rho * std::sin(phi), height(rng)});
+    const std::vector<Vector3d> v = test::world_vertices(hull, X_WH);
+    auto to_hull = [&](double t) {
+      const Vector3d p(0.06 * std::cos(t), 0.06 * std::sin(t), 0.175);
+      double d = std::numeric_limits<double>::infinity();
+      for (const auto& tri : hull.triangles())
+        d = std::min(d, test::point_triangle_distance(p, v[tri[0]], v[tri[1]], v[tri[2]]));
+      return d;
+    };
+    // Coarse scan, then a ternary search around the best sample.
+    double best_t = 0.0;
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 720; ++i) {
+      const double t = 2.0 * std::numbers::pi * i / 720.0;
+      if (to_hull(t) < best) best = to_hull(t), best_t = t;
+    }
+    double lo = best_t - 2.0 * std::numbers::pi / 720.0;
+    double hi = best_t + 2.0 * std::numbers::pi / 720.0;
+    for (int i = 0; i < 200; ++i) {
+      const double m1 = lo + (hi - lo) / 3.0;
+      const double m2 = hi - (hi - lo) / 3.0;
+      (to_hull(m1) < to_hull(m2) ? hi : lo) = to_hull(m1) < to_hull(m2) ? m2 : m1;
+    }
+    const double expected = std::min(best, to_hull(0.5 * (lo + hi)));
+    for (bool cylinder_first : {true, false}) {
+      const DistanceResult r = cylinder_first ? query(arm, Isometry3d::Identity(), hull, X_WH)
+                                              : query(hull, X_WH, arm, Isometry3d::Identity());
+      EXPECT_EQ(r.status, DistanceStatus::kSeparated) << "seed " << kSeed << " case " << k;
+      EXPECT_NEAR(r.distance, expected, 1e-9) << "seed " << kSeed << " case " << k;
+      expect_consistent(r);
+    }
+  }
+}
+
+TEST(Distance, CylinderStepMovesAClampedLateralPointAlongTheRim) {
+  // A simplex whose cylinder points lie on the lateral surface, against an edge above the top end:
+  // the lateral answer's height is clamped to the end, so the closest point is on the top rim, and
+  // the step must return the rim's closest pair (brute force over the angle), not the clamped point.
+  const CylinderSupport arm = support_map(Cylinder{0.06, 0.35});
+  const ConvexPolytope edge = ConvexPolytope::from_adjacency({{0.11, -0.05, 0.21}, {0.09, 0.07, 0.26}}, {{1}, {0}});
+  const PolytopeSupport b = support_map(edge);
+  const MinkowskiDifference<CylinderSupport, PolytopeSupport> md(arm, b, Isometry3d::Identity(),
+                                                                 Isometry3d::Identity());
+  detail::GjkSimplex s;
+  const Vector3d lateral(0.06, 0.0, 0.1);
+  s.push(md.rebuild(lateral, edge.vertices()[0]));
+  s.push(md.rebuild(lateral, edge.vertices()[1]));
+  SimplexSolution sol = s.solve(false);
+  detail::CylinderStepMemo memo;
+  ASSERT_TRUE(detail::try_cylinder_step(arm, b, md, s, sol, memo));
+  double expected = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 2000000; ++i) {
+    const double t = 2.0 * std::numbers::pi * i / 2000000.0;
+    const Vector3d p(0.06 * std::cos(t), 0.06 * std::sin(t), 0.175);
+    expected = std::min(expected, test::point_segment_distance(p, edge.vertices()[0], edge.vertices()[1]));
+  }
+  EXPECT_NEAR(sol.v.norm(), expected, 1e-11);  // the sampling's own error is below 1e-12
+  for (int k = 0; k < s.n; ++k) EXPECT_EQ(s.a[k].z(), 0.175);
+}
+
 TEST(Distance, PolytopesAgainstMinkowskiDifferenceReference) {
   constexpr unsigned kSeed = 16;
   std::mt19937 rng(kSeed);

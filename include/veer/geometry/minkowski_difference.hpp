@@ -66,12 +66,13 @@ class MinkowskiDifference {
   [[nodiscard]] SupportPoint rebuild(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
     return {a - to_a(b), a, b};
   }
-  /// Shortest vector from A's spine to B's spine (A's frame; see Spine); zero when they meet.
-  [[nodiscard]] Eigen::Vector3d spine_offset() const {
+  /// A direction given in A's frame, expressed in B's frame.
+  [[nodiscard]] Eigen::Vector3d direction_to_b(const Eigen::Vector3d& d_A) const { return R_AB_.transpose() * d_A; }
+  /// Closest points of A's spine and B's spine (both in A's frame; see Spine).
+  [[nodiscard]] SegmentPairClosest spine_pair() const {
     const Spine sa = a_.spine();
     const Spine sb = b_.spine();
-    const SegmentPairClosest c = closest_points_of_segments(sa.a, sa.b, to_a(sb.a), to_a(sb.b));
-    return c.q - c.p;
+    return closest_points_of_segments(sa.a, sa.b, to_a(sb.a), to_a(sb.b));
   }
 
  private:

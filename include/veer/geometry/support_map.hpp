@@ -65,13 +65,13 @@ struct NearestFeature {
   std::array<double, 3> weight{1.0, 0.0, 0.0};
 };
 
-/// Support maps that can find a feature near a point: `nearest_feature(q, start)` searches from
-/// vertex `start` (a support hint) for the feature nearest to `q` (local frame, metres). GJK uses it
-/// once per cold query, to replace its first support vertex by the feature nearest to the other
-/// shape's point.
+/// Support maps that can find a feature near a point: `nearest_feature(q, hint)` searches from the
+/// vertex `hint` names (a support hint) for the feature nearest to `q` (local frame, metres) and sets
+/// `hint` to a vertex of it. GJK uses it once per cold query, to replace its first vertex by the
+/// feature nearest to the other shape's point.
 template <class S>
-concept HasNearestFeature = requires(const S& s, const Eigen::Vector3d& q, int start) {
-  { s.nearest_feature(q, start) } -> std::same_as<NearestFeature>;
+concept HasNearestFeature = requires(const S& s, const Eigen::Vector3d& q, int& hint) {
+  { s.nearest_feature(q, hint) } -> std::same_as<NearestFeature>;
 };
 
 /// The single point at the local origin: the core of a sphere.
@@ -181,14 +181,23 @@ struct PolytopeSupport {
     hint = p.vertex_count() <= kPolytopeScanThreshold ? p.support_index(d) : p.climb_support_index_near(d, hint);
     return p.vertices()[hint];
   }
+  /// A vertex near the farthest one in direction `d`, from the polytope's direction table alone (no
+  /// climb; ConvexPolytope::start_vertex()); `hint` is set to it. A cold query's first point, which
+  /// the nearest-feature walk moves on at once.
+  [[nodiscard]] Eigen::Vector3d rough_support(const Eigen::Vector3d& d, int& hint) const {
+    hint = polytope->start_vertex(d);
+    return polytope->vertices()[hint];
+  }
   /// No margin.
   [[nodiscard]] double margin() const { return 0.0; }
   /// The polytope's spine (ConvexPolytope::spine()).
   [[nodiscard]] Spine spine() const { return polytope->spine(); }
-  /// ConvexPolytope::nearest_feature() from vertex `start` (vertex 0 when out of range).
-  [[nodiscard]] NearestFeature nearest_feature(const Eigen::Vector3d& q, int start) const {
+  /// ConvexPolytope::nearest_feature() from vertex `hint` (vertex 0 when out of range); `hint` is
+  /// set to a vertex of the feature found.
+  [[nodiscard]] NearestFeature nearest_feature(const Eigen::Vector3d& q, int& hint) const {
     const ConvexPolytope& p = *polytope;
-    const ConvexPolytope::Feature f = p.nearest_feature(q, start >= 0 && start < p.vertex_count() ? start : 0);
+    const ConvexPolytope::Feature f = p.nearest_feature(q, hint >= 0 && hint < p.vertex_count() ? hint : 0);
+    hint = f.vertex[0];
     NearestFeature out;
     out.count = f.count;
     for (int k = 0; k < f.count; ++k) out.point[k] = p.vertices()[f.vertex[k]], out.weight[k] = f.weight[k];
@@ -203,6 +212,18 @@ template <SupportMap S>
 [[nodiscard]] Eigen::Vector3d near_support(const S& s, const Eigen::Vector3d& d, int& hint) {
   if constexpr (requires { s.support_near(d, hint); }) {
     return s.support_near(d, hint);
+  } else {
+    return s.support(d, hint);
+  }
+}
+
+/// A cold query's first point of `s` for direction `d`: the map's `rough_support(d, hint)` where it
+/// has one (a point near the support, cheaper to find; any point of the shape is a valid GJK start),
+/// else `support(d, hint)`.
+template <SupportMap S>
+[[nodiscard]] Eigen::Vector3d start_support(const S& s, const Eigen::Vector3d& d, int& hint) {
+  if constexpr (requires { s.rough_support(d, hint); }) {
+    return s.rough_support(d, hint);
   } else {
     return s.support(d, hint);
   }
@@ -237,9 +258,15 @@ struct Inflated {
   }
   /// The core's nearest feature, when it has one (the margin is not included; see SupportMap).
   [[nodiscard]] NearestFeature nearest_feature(const Eigen::Vector3d& q,
-                                               int start) const requires HasNearestFeature<Core> {
-    return core.nearest_feature(q, start);
+                                               int& hint) const requires HasNearestFeature<Core> {
+    return core.nearest_feature(q, hint);
   }
+  /// The core's rough_support() (see start_support()), when it has one.
+  [[nodiscard]] Eigen::Vector3d rough_support(const Eigen::Vector3d& d, int& hint) const requires
+      requires(const Core& c, int& h) {
+    c.rough_support(d, h);
+  }
+  { return core.rough_support(d, hint); }
 };
 
 /// `core` grown by `radius` metres (inflating an inflated map adds the radii).
