@@ -318,29 +318,30 @@ bool start_from_spines(const A& a, const B& b, const MinkowskiDifference<A, B>& 
 template <SupportMap A, SupportMap B>
 bool walk_first_point(const A& a, const B& b, const MinkowskiDifference<A, B>& md, double contact, int& hint_a,
                       int& hint_b, GjkSimplex& s, SimplexSolution& sol, CylinderStepMemo& memo) {
-  GjkSimplex walked;
+  std::array<SupportPoint, 3> walked;
   NearestFeature f;
   if constexpr (HasNearestFeature<B>) {
     f = b.nearest_feature(md.to_b(s.a[0]), hint_b);
-    for (int k = 0; k < f.count; ++k) walked.push(md.rebuild(s.a[0], f.point[k]));
+    for (int k = 0; k < f.count; ++k) walked[k] = md.rebuild(s.a[0], f.point[k]);
   } else if constexpr (HasNearestFeature<A>) {
     f = a.nearest_feature(md.to_a(s.b[0]), hint_a);
-    for (int k = 0; k < f.count; ++k) walked.push(md.rebuild(f.point[k], s.b[0]));
+    for (int k = 0; k < f.count; ++k) walked[k] = md.rebuild(f.point[k], s.b[0]);
   } else {
     return false;
   }
-  SimplexSolution nearest;
-  nearest.count = walked.n;
-  for (int k = 0; k < walked.n; ++k) {
-    nearest.index[k] = k;
-    nearest.lambda[k] = f.weight[k];
-    nearest.v += f.weight[k] * walked.w[k];
-  }
-  const double vv = nearest.v.squaredNorm();
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  for (int k = 0; k < f.count; ++k) v += f.weight[k] * walked[k].w;
+  const double vv = v.squaredNorm();
   const bool moved = vv < sol.v.squaredNorm() && vv > contact * contact;
   if (moved) {
-    s = walked;
-    sol = nearest;
+    s.n = 0;
+    sol.count = f.count;
+    for (int k = 0; k < f.count; ++k) {
+      s.push(walked[k]);
+      sol.index[k] = k;
+      sol.lambda[k] = f.weight[k];
+    }
+    sol.v = v;
   }
   return try_cylinder_step(a, b, md, s, sol, memo) || moved;
 }
