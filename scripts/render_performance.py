@@ -36,7 +36,9 @@ def render_program(path):
     data = json.loads(path.read_text())
     tables = {}  # table -> case -> impl -> (median ns, counters)
     impl_order = {}
-    for b in data["benchmarks"]:
+    # Registration order (runs may be interleaved at random): tables, cases and columns as declared.
+    order = lambda b: (b.get("family_index", 0), b.get("per_family_instance_index", 0))
+    for b in sorted(data["benchmarks"], key=order):
         if b.get("aggregate_name", "median") != "median":
             continue
         name = b.get("run_name", b["name"])
