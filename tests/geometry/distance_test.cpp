@@ -204,14 +204,19 @@ TEST(Distance, HullsBeyondACylinderEndMeetItsRim) {
     double best = std::numeric_limits<double>::infinity();
     for (int i = 0; i < 720; ++i) {
       const double t = 2.0 * std::numbers::pi * i / 720.0;
-      if (to_hull(t) < best) best = to_hull(t), best_t = t;
+      const double d = to_hull(t);
+      if (d < best) best = d, best_t = t;
     }
     double lo = best_t - 2.0 * std::numbers::pi / 720.0;
     double hi = best_t + 2.0 * std::numbers::pi / 720.0;
     for (int i = 0; i < 200; ++i) {
       const double m1 = lo + (hi - lo) / 3.0;
       const double m2 = hi - (hi - lo) / 3.0;
-      (to_hull(m1) < to_hull(m2) ? hi : lo) = to_hull(m1) < to_hull(m2) ? m2 : m1;
+      if (to_hull(m1) < to_hull(m2)) {
+        hi = m2;
+      } else {
+        lo = m1;
+      }
     }
     const double expected = std::min(best, to_hull(0.5 * (lo + hi)));
     for (bool cylinder_first : {true, false}) {

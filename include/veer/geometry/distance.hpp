@@ -368,7 +368,7 @@ template <SupportMap A, SupportMap B>
   SimplexSolution sol;
   detail::CylinderStepMemo rim_memo;
   const bool warm = cache.count >= 1 && cache.count <= 4;
-  bool walked = false;  // a cold start moved to a polytope's feature (a vertex of it is the hint)
+  bool walked = false;  // a cold start's walk or cylinder step moved the simplex (the hint is on its feature)
   if (warm) {
     // Warm start: the stored support pairs are still points of the shapes, so their differences
     // are points of A ⊖ B at the new poses and the reduced simplex is a valid upper bound.

@@ -45,7 +45,7 @@ class MinkowskiDifference {
   [[nodiscard]] SupportPoint support(const Eigen::Vector3d& d, int& hint_a, int& hint_b) const {
     SupportPoint s;
     s.a = a_.support(d, hint_a);
-    s.b = b_.support(-(R_AB_.transpose() * d), hint_b);
+    s.b = b_.support(-direction_to_b(d), hint_b);
     s.w = s.a - to_a(s.b);
     return s;
   }
@@ -54,7 +54,7 @@ class MinkowskiDifference {
   [[nodiscard]] SupportPoint support_near(const Eigen::Vector3d& d, int& hint_a, int& hint_b) const {
     SupportPoint s;
     s.a = near_support(a_, d, hint_a);
-    s.b = near_support(b_, -(R_AB_.transpose() * d), hint_b);
+    s.b = near_support(b_, -direction_to_b(d), hint_b);
     s.w = s.a - to_a(s.b);
     return s;
   }
