@@ -4,12 +4,36 @@
 Naming convention of a benchmark: "<table>/<case...>/<implementation>". Rows of one table share
 <table>; a row is a <case...>; columns are implementations, veer's first. Each cell is the median
 time; cells of other implementations also show how many times slower (>1) or faster (<1) than veer.
-User counters of veer's run (e.g. points, iterations) are shown after the times. A program's prose
-(what is measured, on which input) comes from bench/<layer>/README.md when present.
+User counters of veer's run (e.g. points, iterations) are shown after the times.
+
+A program's prose comes from bench/<layer>/README.md: the text before its first "## " heading opens
+the program's section, and each "## <table>" section (purpose, scene, columns, competitor, targets)
+is placed under that table's heading, before the table. A heading may name several tables
+("## a, b"); its text goes before the first of them. Sections that name no table of the results
+follow the program's tables.
 """
 import json
 import pathlib
+import re
 import sys
+
+# Tables whose second column is a baseline written in this repository (the published method or a
+# plain implementation), not another library.
+IN_HOUSE = {
+    "inner_deletion": "the paper's multimap deletion, implemented here",
+    "figure3_quickhull": "the same Qhull run without inner-voxel deletion",
+    "depth_frame": "a naive ray caster",
+}
+
+# Tables whose competitor does not do the same work as veer's side; the README section says how.
+OTHER_WORK = {
+    "replan": "simplifies for the rest of its budget and builds its FCL geometry every call",
+    "points_to_hulls": "no clustering, one hull of the centres",
+    "octree_build": "inserts the raw points where veer inserts de-duplicated keys",
+    "octree_query": "other queries on purpose",
+    "gjk_penetrating": "FCL's contact query, not to veer's tolerance",
+    "local_replan": "rebuilds SimpleSetup every case and checks motions by sampling",
+}
 
 
 def fmt_time(ns):
@@ -56,10 +80,12 @@ def render_program(path):
         if impl not in impl_order[table]:
             impl_order[table].append(impl)
     ctx = data.get("context", {})
-    lines = [f"_{ctx.get('num_cpus', '?')} CPUs at {ctx.get('mhz_per_cpu', '?')} MHz, "
-             f"{ctx.get('library_build_type', '?')} Google Benchmark, run {ctx.get('date', '?')}; "
-             "medians of the repetitions._", ""]
+    run = (f"_{ctx.get('num_cpus', '?')} CPUs at {ctx.get('mhz_per_cpu', '?')} MHz, "
+           f"{ctx.get('library_build_type', '?')} Google Benchmark, run {ctx.get('date', '?')}; "
+           "medians of the repetitions._")
+    blocks = {}  # table -> its heading and rows
     for table, cases in tables.items():
+        lines = []
         impls = impl_order[table]
         base = "veer" if "veer" in impls else impls[0]
         impls = [base] + [i for i in impls if i != base]
@@ -89,24 +115,72 @@ def render_program(path):
             row += [fmt_counter(counters[k]) if k in counters else "" for k in counter_names]
             lines.append("| " + " | ".join(row) + " |")
         lines.append("")
-    return lines
+        blocks[table] = (lines, impls)
+    return run, blocks
+
+
+def readme_sections(path):
+    """(opening text, [(table names, section text)]) of a bench/<layer>/README.md."""
+    if not path.exists():
+        return "", []
+    parts = re.split(r"^## (.+)$", path.read_text().strip(), flags=re.M)
+    opening, sections = parts[0].strip(), []
+    for heading, body in zip(parts[1::2], parts[2::2]):
+        names = [n.strip().strip("`") for n in heading.split(",")]
+        sections.append((names, body.strip()))
+    return opening, sections
+
+
+def competitor_summary(programs):
+    """The header's list of tables without a competitor, with an in-house baseline, or with other work."""
+    alone, in_house, differs = [], [], []
+    for blocks in programs:
+        for table, (_, impls) in blocks.items():
+            if len(impls) == 1:
+                alone.append(f"`{table}`")
+            elif table in IN_HOUSE:
+                in_house.append(f"`{table}` ({IN_HOUSE[table]})")
+            if table in OTHER_WORK:
+                differs.append(f"`{table}` ({OTHER_WORK[table]})")
+    return [
+        "A second column runs in the same binary on the same scene. Each table's **Competitor** paragraph "
+        "says what that side does and exactly where its work differs from veer's:",
+        "",
+        f"- no competitor (veer's own figures only): {', '.join(alone)};",
+        f"- an in-house baseline rather than another library: {', '.join(in_house)};",
+        f"- a competitor that does other work than veer's side: {', '.join(differs)}.",
+        "",
+    ]
 
 
 def main():
     results_dir, out = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
+    rendered = [(path.stem, *render_program(path)) for path in sorted(results_dir.glob("*_bench.json"))]
     doc = ["# veer performance", "",
-           "Generated by `scripts/bench-report` from the Google Benchmark programs in `bench/`; do not edit by hand.",
-           "Every table runs veer and the library it replaces in the same binary on the same input.",
-           "Times are medians; `(Nx)` is that implementation's median divided by veer's (above 1: veer is faster).",
-           ""]
-    for path in sorted(results_dir.glob("*_bench.json")):
-        program = path.stem
+           "Generated by `scripts/bench-report` from the Google Benchmark programs in `bench/` and their "
+           "`bench/<layer>/README.md`; do not edit by hand.", ""]
+    doc += competitor_summary([blocks for _, _, blocks in rendered])
+    doc += ["Times are medians; `(Nx)` is that implementation's median divided by veer's (above 1: veer is faster).",
+            ""]
+    for program, run, blocks in rendered:
         layer = program.removesuffix("_bench")
+        opening, sections = readme_sections(pathlib.Path("bench") / layer / "README.md")
         doc += [f"## {program}", ""]
-        prose = pathlib.Path("bench") / layer / "README.md"
-        if prose.exists():
-            doc += [prose.read_text().strip(), ""]
-        doc += render_program(path)
+        if opening:
+            doc += [opening, ""]
+        doc += [run, ""]
+        placed = set()
+        for table, (lines, _) in blocks.items():
+            doc += lines[:2]
+            for names, body in sections:
+                if names[0] == table or (table in names and names[0] not in blocks):
+                    if not placed.intersection(names):
+                        doc += [body, ""]
+                    placed.update(names)
+            doc += lines[2:]
+        for names, body in sections:
+            if not placed.intersection(names):
+                doc += [f"### {', '.join(names)}", "", body, ""]
     out.write_text("\n".join(doc).rstrip() + "\n")
 
 
