@@ -175,6 +175,8 @@ def main():
             for names, body in sections:
                 if names[0] == table or (table in names and names[0] not in blocks):
                     if not placed.intersection(names):
+                        if len(names) > 1:
+                            doc += ["_For the tables " + ", ".join(f"`{n}`" for n in names) + "._", ""]
                         doc += [body, ""]
                     placed.update(names)
             doc += lines[2:]
