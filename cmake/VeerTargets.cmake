@@ -45,6 +45,9 @@ function(veer_install_package)
   install(TARGETS ${ARGN} EXPORT veerTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  # Every public header, and the layers' detail/ folders with them: public templates (geometry's
+  # distance()) include those at the user's compile time. A detail/ header is not API (namespace
+  # veer::<layer>::detail); private helpers stay in src/ and are never installed.
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/veer ${PROJECT_BINARY_DIR}/include/veer
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   set(cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/veer)

@@ -5,7 +5,7 @@ veer_add_layer(geometry
     shape.cpp
     simplex.cpp
     segment_pair.cpp
-    rim_step.cpp
+    cylinder_step.cpp
     triangle_closest_point.cpp
     distance.cpp
     point_containment.cpp

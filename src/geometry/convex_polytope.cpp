@@ -6,8 +6,8 @@
 #include <cmath>
 #include <string>
 
+#include "triangle_closest_point.hpp"
 #include "veer/error.hpp"
-#include "veer/geometry/triangle_closest_point.hpp"
 
 namespace veer::geometry {
 namespace {
@@ -208,7 +208,8 @@ ConvexPolytope::Feature ConvexPolytope::nearest_feature(const Eigen::Vector3d& p
   }
   if (face < 0) return feature;
   const auto& t = triangles_[face];
-  const TriangleClosestPoint nearest = closest_point_of_triangle(p, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]]);
+  const detail::TriangleClosestPoint nearest =
+      detail::closest_point_of_triangle(p, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]]);
   feature.count = nearest.count;
   for (int k = 0; k < nearest.count; ++k) {
     feature.vertex[k] = t[nearest.corner[k]];

@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-#include "veer/geometry/triangle_closest_point.hpp"
+#include "triangle_closest_point.hpp"
 
 namespace veer::geometry {
 namespace {
@@ -112,7 +112,7 @@ double distance_to_shape(const ConvexPolytope& shape, const Eigen::Vector3d& p_S
   if (inside) return 0.0;
   double best = std::numeric_limits<double>::infinity();
   for (const auto& t : triangles)
-    best = std::min(best, (p_S - closest_point_of_triangle(p_S, v[t[0]], v[t[1]], v[t[2]]).point).norm());
+    best = std::min(best, (p_S - detail::closest_point_of_triangle(p_S, v[t[0]], v[t[1]], v[t[2]]).point).norm());
   return best;
 }
 

@@ -1,8 +1,8 @@
-#include "veer/geometry/segment_pair.hpp"
+#include "veer/geometry/detail/segment_pair.hpp"
 
 #include <algorithm>
 
-namespace veer::geometry {
+namespace veer::geometry::detail {
 
 SegmentPairClosest closest_points_of_segments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                                               const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
@@ -36,4 +36,4 @@ SegmentPairClosest closest_points_of_segments(const Eigen::Vector3d& p0, const E
   return {p0 + s * e, q0 + t * f};
 }
 
-}  // namespace veer::geometry
+}  // namespace veer::geometry::detail

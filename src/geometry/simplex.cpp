@@ -1,11 +1,11 @@
 // Signed-volume sub-algorithm of GJK (Montanari et al. 2017, section 3).
-#include "veer/geometry/simplex.hpp"
+#include "veer/geometry/detail/simplex.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
-namespace veer::geometry {
+namespace veer::geometry::detail {
 namespace {
 
 using Points = std::array<Eigen::Vector3d, 4>;
@@ -161,4 +161,4 @@ SimplexSolution closest_point_to_origin(const Points& w, int count, bool newest_
   }
 }
 
-}  // namespace veer::geometry
+}  // namespace veer::geometry::detail

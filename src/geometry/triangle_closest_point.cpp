@@ -1,6 +1,6 @@
-#include "veer/geometry/triangle_closest_point.hpp"
+#include "triangle_closest_point.hpp"
 
-namespace veer::geometry {
+namespace veer::geometry::detail {
 
 TriangleClosestPoint closest_point_of_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                                                const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
@@ -34,4 +34,4 @@ TriangleClosestPoint closest_point_of_triangle(const Eigen::Vector3d& p, const E
   return {a + ab * (vb * denom) + ac * (vc * denom), 3, {0, 1, 2}, {va * denom, vb * denom, vc * denom}};
 }
 
-}  // namespace veer::geometry
+}  // namespace veer::geometry::detail

@@ -4,7 +4,7 @@ veer_add_test(geometry_test
     convex_polytope_test.cpp
     simplex_test.cpp
     segment_pair_test.cpp
-    rim_step_test.cpp
+    cylinder_step_test.cpp
     distance_test.cpp
     point_containment_test.cpp
   DEPS veer::geometry veer::perception)

@@ -179,7 +179,7 @@ TEST(Distance, CrossedCylinders) {
 TEST(Distance, HullsBeyondACylinderEndMeetItsRim) {
   // Each hull lies above the top end disc and outside the radius, so the cylinder's closest point
   // is on the top rim: the reference is a search over the rim angle of the distance to the hull's
-  // triangles (independent of GJK and of the rim step).
+  // triangles (independent of GJK and of the cylinder step).
   constexpr unsigned kSeed = 23;
   std::mt19937 rng(kSeed);
   std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
@@ -236,13 +236,13 @@ TEST(Distance, CylinderStepMovesAClampedLateralPointAlongTheRim) {
   const CylinderSupport arm = support_map(Cylinder{0.06, 0.35});
   const ConvexPolytope edge = ConvexPolytope::from_adjacency({{0.11, -0.05, 0.21}, {0.09, 0.07, 0.26}}, {{1}, {0}});
   const PolytopeSupport b = support_map(edge);
-  const MinkowskiDifference<CylinderSupport, PolytopeSupport> md(arm, b, Isometry3d::Identity(),
-                                                                 Isometry3d::Identity());
+  const detail::MinkowskiDifference<CylinderSupport, PolytopeSupport> md(arm, b, Isometry3d::Identity(),
+                                                                         Isometry3d::Identity());
   detail::GjkSimplex s;
   const Vector3d lateral(0.06, 0.0, 0.1);
   s.push(md.rebuild(lateral, edge.vertices()[0]));
   s.push(md.rebuild(lateral, edge.vertices()[1]));
-  SimplexSolution sol = s.solve(false);
+  detail::SimplexSolution sol = s.solve(false);
   detail::CylinderStepMemo memo;
   ASSERT_TRUE(detail::try_cylinder_step(arm, b, md, s, sol, memo));
   double expected = std::numeric_limits<double>::infinity();

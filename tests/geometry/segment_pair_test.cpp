@@ -1,10 +1,10 @@
-#include "veer/geometry/segment_pair.hpp"
+#include "veer/geometry/detail/segment_pair.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-namespace veer::geometry {
+namespace veer::geometry::detail {
 namespace {
 
 using Eigen::Vector3d;
@@ -83,4 +83,4 @@ TEST(SegmentPair, ClosedFormCases) {
 }
 
 }  // namespace
-}  // namespace veer::geometry
+}  // namespace veer::geometry::detail

@@ -1,12 +1,12 @@
 // The signed-volume sub-algorithm checked by the optimality condition of a closest point: v is the
 // point of conv(W) closest to the origin iff v lies in conv(W) and v·(w - v) >= 0 for every w in W.
-#include "veer/geometry/simplex.hpp"
+#include "veer/geometry/detail/simplex.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-namespace veer::geometry {
+namespace veer::geometry::detail {
 namespace {
 
 void expect_closest(const std::array<Eigen::Vector3d, 4>& w, int count, const SimplexSolution& s, unsigned seed) {
@@ -79,4 +79,4 @@ TEST(Simplex, DegenerateSimplicesFallBackToTheirEdges) {
 }
 
 }  // namespace
-}  // namespace veer::geometry
+}  // namespace veer::geometry::detail

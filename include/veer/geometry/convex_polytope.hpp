@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-#include "veer/geometry/spine.hpp"
+#include "veer/geometry/detail/spine.hpp"
 
 namespace veer::geometry {
 

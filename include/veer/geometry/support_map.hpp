@@ -10,8 +10,8 @@
 #include "veer/geometry/capsule.hpp"
 #include "veer/geometry/convex_polytope.hpp"
 #include "veer/geometry/cylinder.hpp"
+#include "veer/geometry/detail/spine.hpp"
 #include "veer/geometry/sphere.hpp"
-#include "veer/geometry/spine.hpp"
 
 namespace veer::geometry {
 
@@ -29,7 +29,8 @@ concept SupportMap = requires(const S& s, const Eigen::Vector3d& d, int& hint) {
 
 /// The end-disc rims of a cylinder core: circles of `radius` about the local z axis at
 /// z = ±half_length (metres). Every support point of such a core lies on one of them (or is a disc
-/// centre), which lets GJK replace its chord iterations there by an exact rim step (rim_step.hpp).
+/// centre), which lets GJK replace its chord iterations there by an exact cylinder step
+/// (detail/cylinder_step.hpp).
 struct Rim {
   double radius{0.0};       ///< metres
   double half_length{0.0};  ///< metres, |z| of the end discs

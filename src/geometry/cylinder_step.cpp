@@ -1,13 +1,14 @@
-// Exact closest pair between a cylinder's rim and a vertex, edge or triangle: the step that spares
-// GJK its linear convergence on curved rims (chords of the circle approach the rim point only
-// linearly; Newton on the rim angle converges quadratically).
-#include "veer/geometry/rim_step.hpp"
+// The cylinder step's exact sub-problems: the closest pair between a cylinder's rim (or lateral
+// surface) and a vertex, edge or triangle. They spare GJK its linear convergence on curved rims
+// (chords of the circle approach the rim point only linearly; Halley steps on the rim angle
+// converge cubically).
+#include "veer/geometry/detail/cylinder_step.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
-namespace veer::geometry {
+namespace veer::geometry::detail {
 namespace {
 
 // Steps below this (radians) are final. The step is Halley's (cubic convergence), so the error it
@@ -16,9 +17,9 @@ namespace {
 // about 20 m), GJK's duality gap sees it and iterates once more: the step only has to be close,
 // GJK proves the answer.
 constexpr double kFinalStep = 2e-2;
-// Bounded work: from GJK's estimate Newton needs 2-4 steps; more means the rim is not the feature.
+// Bounded work: from GJK's estimate the search needs 2-4 steps; more means the rim is not the feature.
 constexpr int kMaxEvaluations = 8;
-// Largest step (radians): keeps Newton in the basin when the start is poor.
+// Largest step (radians): keeps the search in the basin when the start is poor.
 constexpr double kMaxStep = 0.5;
 
 // Closest point of the vertex (count 1) or triangle (count 3) q[0 .. count) to the rim point p, as
@@ -58,14 +59,14 @@ bool triangle_interior(const std::array<Eigen::Vector3d, 4>& q, const Eigen::Vec
   return true;
 }
 
-// One Halley step on g/2 (see closest_rim_point in the header) while the closest point of the other
+// One Halley step on g/2 (see cylinder_step_on_rim in the header) while the closest point of the other
 // feature lies inside an edge `e` (inv_ee = 1 / |e|^2): D = -d, with `d` that point minus the rim
 // point r (c, s, z), P' = r * tangent, P'' = -r * radial. On a fixed edge the third derivative costs
 // a few products more than Newton's step and gains an order of convergence. Writes the next
 // direction (not unit) and whether the step is final; false when g is not locally convex in the
 // angle (the rim is not where the closest point is).
-bool edge_newton_step(double radius, const Eigen::Vector2d& u, const Eigen::Vector3d& d, const Eigen::Vector3d& e,
-                      double inv_ee, Eigen::Vector2d& next, bool& last) {
+bool rim_halley_step(double radius, const Eigen::Vector2d& u, const Eigen::Vector3d& d, const Eigen::Vector3d& e,
+                     double inv_ee, Eigen::Vector2d& next, bool& last) {
   const double c = u.x();
   const double s = u.y();
   const double slope = -radius * (d.y() * c - d.x() * s);
@@ -87,17 +88,17 @@ bool edge_newton_step(double radius, const Eigen::Vector2d& u, const Eigen::Vect
   return true;
 }
 
-// `next` scaled to unit length. Newton's late steps leave |next| within 1e-6 of 1: a series for
+// `next` scaled to unit length. Late steps leave |next| within 1e-6 of 1: a series for
 // 1/sqrt (error below 1e-18) spares the square root and division there.
 Eigen::Vector2d unit_direction(const Eigen::Vector2d& next) {
   const double excess = next.squaredNorm() - 1.0;
   return std::abs(excess) < 1e-6 ? Eigen::Vector2d(next * (1.0 - excess * (0.5 - 0.375 * excess))) : next.normalized();
 }
 
-// closest_rim_point() for one edge [q0, q0 + e] of non-zero length (most calls GJK makes): the same
+// cylinder_step_on_rim() for one edge [q0, q0 + e] of non-zero length (most calls GJK makes): the same
 // search as the general loop below, in scalars, with the feature written out once at the end.
-RimClosest closest_rim_point_to_edge(double radius, double z, const Eigen::Vector3d& q0, const Eigen::Vector3d& e,
-                                     Eigen::Vector2d u) {
+RimPair cylinder_step_on_rim_edge(double radius, double z, const Eigen::Vector3d& q0, const Eigen::Vector3d& e,
+                                  Eigen::Vector2d u) {
   const double inv_ee = 1.0 / e.squaredNorm();
   // The best evaluation: rim point, edge parameter (clamped to [0, 1]: a vertex), offset, distance.
   Eigen::Vector3d best_p = Eigen::Vector3d::Zero();
@@ -134,12 +135,12 @@ RimClosest closest_rim_point_to_edge(double radius, double z, const Eigen::Vecto
       next = (vertex == 0 ? q0 : Eigen::Vector3d(q0 + e)).head<2>();
       if (!(next.squaredNorm() > 0.0)) break;  // above the centre: every rim point is as close
       jumped_vertex = vertex;
-    } else if (!edge_newton_step(radius, u, d, e, inv_ee, next, last)) {
+    } else if (!rim_halley_step(radius, u, d, e, inv_ee, next, last)) {
       break;
     }
     u = unit_direction(next);
   }
-  RimClosest best;
+  RimPair best;
   best.p_rim = best_p;
   best.distance_sq = best_sq;
   best.evaluations = evaluations;
@@ -159,24 +160,24 @@ RimClosest closest_rim_point_to_edge(double radius, double z, const Eigen::Vecto
 
 }  // namespace
 
-RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Vector3d, 4>& q, int count,
+RimPair cylinder_step_on_rim(double radius, double z, const std::array<Eigen::Vector3d, 4>& q, int count,
                              double theta0) {
-  return closest_rim_point(radius, z, q, count, Eigen::Vector2d(std::cos(theta0), std::sin(theta0)));
+  return cylinder_step_on_rim(radius, z, q, count, Eigen::Vector2d(std::cos(theta0), std::sin(theta0)));
 }
 
-RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Vector3d, 4>& q, int count,
+RimPair cylinder_step_on_rim(double radius, double z, const std::array<Eigen::Vector3d, 4>& q, int count,
                              Eigen::Vector2d u) {
   // The angle is carried as the unit vector u = (cos t, sin t): no trigonometry in the loop. A
-  // Newton step dt turns u by atan(dt) (u + dt * tangent, renormalised), which differs from dt by
-  // dt^3 / 3 and so keeps the quadratic convergence.
+  // step dt turns u by atan(dt) (u + dt * tangent, renormalised), which differs from dt by dt^3 / 3
+  // and so keeps the step's order of convergence.
   if (!(u.squaredNorm() > 0.0)) u = Eigen::Vector2d::UnitX();
   u.normalize();
   if (count == 2) {
     const Eigen::Vector3d e = q[1] - q[0];
-    if (e.squaredNorm() > 0.0) return closest_rim_point_to_edge(radius, z, q[0], e, u);
+    if (e.squaredNorm() > 0.0) return cylinder_step_on_rim_edge(radius, z, q[0], e, u);
     count = 1;  // both ends coincide: a vertex
   }
-  RimClosest best;
+  RimPair best;
   best.distance_sq = INFINITY;
   bool last = false;
   // The active sub-feature the previous closed-form jump assumed (count 0: none).
@@ -259,17 +260,17 @@ RimClosest closest_rim_point(double radius, double z, const std::array<Eigen::Ve
       if (!(next.squaredNorm() > 0.0)) break;  // plane parallel to the disc: every rim point is as close
       jumped = f;
     } else {
-      // Closest to an edge of the triangle: the same Newton step as for a lone edge.
+      // Closest to an edge of the triangle: the same Halley step as for a lone edge.
       const Eigen::Vector3d e = w[f.index[1]] - w[f.index[0]];
-      if (!edge_newton_step(radius, u, f.v, e, 1.0 / e.squaredNorm(), next, last)) break;
+      if (!rim_halley_step(radius, u, f.v, e, 1.0 / e.squaredNorm(), next, last)) break;
     }
     u = unit_direction(next);
   }
   return best;
 }
 
-bool closest_side_point(double radius, double half_length, const std::array<Eigen::Vector3d, 4>& q, int count,
-                        Eigen::Vector3d& p_side) {
+bool cylinder_step_on_side(double radius, double half_length, const std::array<Eigen::Vector3d, 4>& q, int count,
+                           Eigen::Vector3d& p_side) {
   // The projection's point closest to the axis (xy) and the height above it (z, by the same weights).
   Eigen::Vector2d xy;
   double z = 0.0;
@@ -294,4 +295,4 @@ bool closest_side_point(double radius, double half_length, const std::array<Eige
   return true;
 }
 
-}  // namespace veer::geometry
+}  // namespace veer::geometry::detail

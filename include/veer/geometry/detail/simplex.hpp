@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 #include <array>
 
-namespace veer::geometry {
+namespace veer::geometry::detail {
 
 /// The point of a simplex (1 to 4 points) closest to the origin, as GJK's sub-algorithm needs it:
 /// the smallest sub-simplex whose hull contains that point, and its barycentric weights.
@@ -25,4 +25,4 @@ struct SimplexSolution {
 [[nodiscard]] SimplexSolution closest_point_to_origin(const std::array<Eigen::Vector3d, 4>& w, int count,
                                                       bool newest_last = false);
 
-}  // namespace veer::geometry
+}  // namespace veer::geometry::detail

@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 #include <array>
 
-namespace veer::geometry {
+namespace veer::geometry::detail {
 
 /// The point of a triangle nearest to a query point, and the vertex, edge or face it lies on.
 struct TriangleClosestPoint {
@@ -18,4 +18,4 @@ struct TriangleClosestPoint {
 [[nodiscard]] TriangleClosestPoint closest_point_of_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                                                              const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
-}  // namespace veer::geometry
+}  // namespace veer::geometry::detail

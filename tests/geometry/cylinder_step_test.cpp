@@ -1,6 +1,6 @@
 // The cylinder step's exact sub-problems checked against dense brute-force scans of the rim and of
 // the lateral surface.
-#include "veer/geometry/rim_step.hpp"
+#include "veer/geometry/detail/cylinder_step.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 #include "reference.hpp"
 
-namespace veer::geometry {
+namespace veer::geometry::detail {
 namespace {
 
 using Eigen::Vector3d;
@@ -73,7 +73,7 @@ Points feature_beyond(std::mt19937& rng, double r, int count, double z_span, dou
   return q;
 }
 
-TEST(ClosestRimPoint, MatchesDenseAngleScan) {
+TEST(CylinderStepOnRim, MatchesDenseAngleScan) {
   constexpr unsigned kSeed = 41;
   std::mt19937 rng(kSeed);
   std::uniform_real_distribution<double> radius(0.02, 0.2);
@@ -87,7 +87,7 @@ TEST(ClosestRimPoint, MatchesDenseAngleScan) {
     Points q = feature_beyond(rng, r, count, 0.1, phi);
     for (int i = 0; i < count; ++i) q[i].z() += z + (z > 0 ? 0.1 : -0.1);
     // GJK starts the step from an estimate near the answer: the feature's direction, perturbed.
-    const RimClosest rc = closest_rim_point(r, z, q, count, phi + noise(rng));
+    const RimPair rc = cylinder_step_on_rim(r, z, q, count, phi + noise(rng));
     const double expected = brute_rim_distance(r, z, q, count);
     EXPECT_NEAR(std::sqrt(rc.distance_sq), expected, 1e-10) << "seed " << kSeed << " case " << k;
     // The pair is a pair of true points: on the circle, and on the feature at the reported distance.
@@ -100,8 +100,8 @@ TEST(ClosestRimPoint, MatchesDenseAngleScan) {
   }
 }
 
-TEST(ClosestRimPoint, NeverReportsACloserPairThanExists) {
-  // Arbitrary features and starts (Newton may stop early where the rim is not the closest part):
+TEST(CylinderStepOnRim, NeverReportsACloserPairThanExists) {
+  // Arbitrary features and starts (the search may stop early where the rim is not the closest part):
   // the pair returned is still a true pair, so its distance is never below the true minimum.
   constexpr unsigned kSeed = 42;
   std::mt19937 rng(kSeed);
@@ -111,7 +111,7 @@ TEST(ClosestRimPoint, NeverReportsACloserPairThanExists) {
     const int count = 1 + k % 3;
     Points q;
     for (int i = 0; i < count; ++i) q[i] = Vector3d(u(rng), u(rng), u(rng));
-    const RimClosest rc = closest_rim_point(0.06, 0.175, q, count, start(rng));
+    const RimPair rc = cylinder_step_on_rim(0.06, 0.175, q, count, start(rng));
     EXPECT_GE(std::sqrt(rc.distance_sq), brute_rim_distance(0.06, 0.175, q, count) - 1e-12)
         << "seed " << kSeed << " case " << k;
     EXPECT_NEAR(feature_distance(rc.p_rim + rc.feature.v, q, count), 0.0, 1e-12) << "seed " << kSeed << " case " << k;
@@ -144,7 +144,7 @@ Points tilted_triangle(std::mt19937& rng, double r, double z, double h, double s
   return q;
 }
 
-TEST(ClosestRimPoint, TriangleJumpIsExactWhenTheProjectionIsInside) {
+TEST(CylinderStepOnRim, TriangleJumpIsExactWhenTheProjectionIsInside) {
   // The warm start's triangle jump, checked directly: one evaluation, the closed-form pair.
   constexpr unsigned kSeed = 44;
   std::mt19937 rng(kSeed);
@@ -157,7 +157,7 @@ TEST(ClosestRimPoint, TriangleJumpIsExactWhenTheProjectionIsInside) {
     const double h = gap(rng);
     Vector3d p_star;
     const Points q = tilted_triangle(rng, r, z, h, 0.0, p_star);
-    const RimClosest rc = closest_rim_point(r, z, q, 3, noise(rng));
+    const RimPair rc = cylinder_step_on_rim(r, z, q, 3, noise(rng));
     EXPECT_EQ(rc.evaluations, 1) << "seed " << kSeed << " case " << k;
     EXPECT_EQ(rc.feature.count, 3) << "seed " << kSeed << " case " << k;
     EXPECT_NEAR(std::sqrt(rc.distance_sq), h, 1e-13) << "seed " << kSeed << " case " << k;
@@ -168,7 +168,7 @@ TEST(ClosestRimPoint, TriangleJumpIsExactWhenTheProjectionIsInside) {
   }
 }
 
-TEST(ClosestRimPoint, TriangleJumpFallsBackWhenTheProjectionIsOutside) {
+TEST(CylinderStepOnRim, TriangleJumpFallsBackWhenTheProjectionIsOutside) {
   // The same planes with the triangle moved aside in its plane: the interior is not the answer, the
   // search continues and still finds the dense scan's minimum.
   constexpr unsigned kSeed = 45;
@@ -186,14 +186,14 @@ TEST(ClosestRimPoint, TriangleJumpFallsBackWhenTheProjectionIsOutside) {
     // Start near the closest rim point of the moved triangle (as GJK's estimate would be).
     const double expected = brute_rim_distance(r, z, q, 3);
     const Vector3d centre = (q[0] + q[1] + q[2]) / 3.0;
-    const RimClosest rc = closest_rim_point(r, z, q, 3, std::atan2(centre.y(), centre.x()) + noise(rng));
+    const RimPair rc = cylinder_step_on_rim(r, z, q, 3, std::atan2(centre.y(), centre.x()) + noise(rng));
     EXPECT_GT(std::sqrt(rc.distance_sq), h) << "seed " << kSeed << " case " << k;
     EXPECT_GE(std::sqrt(rc.distance_sq), expected - 1e-12) << "seed " << kSeed << " case " << k;
     EXPECT_NEAR(feature_distance(rc.p_rim + rc.feature.v, q, 3), 0.0, 1e-12) << "seed " << kSeed << " case " << k;
     if (std::sqrt(rc.distance_sq) - expected < 1e-10) ++searched;
     EXPECT_GT(rc.evaluations, 1) << "seed " << kSeed << " case " << k;
   }
-  EXPECT_GT(searched, 40);  // Newton from a nearby start reaches the minimum in most cases
+  EXPECT_GT(searched, 40);  // the search from a nearby start reaches the minimum in most cases
 }
 
 // Smallest distance from the lateral line at angle t (|z| <= h) to the feature, by a ternary search
@@ -219,7 +219,7 @@ double brute_side_distance(double r, double h, const Points& q, int count) {
   return min_over_angle([&](double t) { return side_line_distance(r, h, q, count, t); }, 2000, 60);
 }
 
-TEST(ClosestSidePoint, MatchesDenseLateralScan) {
+TEST(CylinderStepOnSide, MatchesDenseLateralScan) {
   constexpr unsigned kSeed = 43;
   std::mt19937 rng(kSeed);
   const double r = 0.06;
@@ -231,7 +231,7 @@ TEST(ClosestSidePoint, MatchesDenseLateralScan) {
     // Beside the cylinder, within its height: the lateral surface is the closest part.
     const Points q = feature_beyond(rng, r, count, 0.12, phi);
     Vector3d p;
-    ASSERT_TRUE(closest_side_point(r, h, q, count, p)) << "seed " << kSeed << " case " << k;
+    ASSERT_TRUE(cylinder_step_on_side(r, h, q, count, p)) << "seed " << kSeed << " case " << k;
     EXPECT_NEAR(std::hypot(p.x(), p.y()), r, 1e-15);
     EXPECT_LE(std::abs(p.z()), h);
     const double expected = brute_side_distance(r, h, q, count);
@@ -247,11 +247,11 @@ TEST(ClosestSidePoint, MatchesDenseLateralScan) {
   EXPECT_GT(lateral, 20);  // most features: the step's point itself is the exact closest point
 }
 
-TEST(ClosestSidePoint, RefusesAFeatureThatReachesIntoTheCrossSection) {
+TEST(CylinderStepOnSide, RefusesAFeatureThatReachesIntoTheCrossSection) {
   const Points q = {Vector3d(0.01, 0.0, 0.5), Vector3d(0.3, 0.0, 0.5), Vector3d::Zero(), Vector3d::Zero()};
   Vector3d p;
-  EXPECT_FALSE(closest_side_point(0.06, 0.175, q, 2, p));
+  EXPECT_FALSE(cylinder_step_on_side(0.06, 0.175, q, 2, p));
 }
 
 }  // namespace
-}  // namespace veer::geometry
+}  // namespace veer::geometry::detail

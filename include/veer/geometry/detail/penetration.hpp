@@ -7,10 +7,10 @@
 #include <cmath>
 #include <utility>
 
-#include "veer/geometry/minkowski_difference.hpp"
-#include "veer/geometry/simplex.hpp"
+#include "veer/geometry/detail/minkowski_difference.hpp"
+#include "veer/geometry/detail/simplex.hpp"
 
-namespace veer::geometry {
+namespace veer::geometry::detail {
 
 /// Capacity of the expanding polytope (vertices); a closed triangulated polytope of V vertices has
 /// 2V - 4 faces. 128 vertices reach 1e-9 m on round shapes of the sizes veer is tuned for.
@@ -34,8 +34,6 @@ struct PenetrationResult {
   Eigen::Vector3d p_B{Eigen::Vector3d::Zero()};      ///< witness on B's core (A's frame); p_A - p_B = depth * normal
   int iterations{0};                                 ///< support calls made
 };
-
-namespace detail {
 
 struct EpaFace {
   std::array<int, 3> v{};  // counter-clockwise seen from outside
@@ -78,8 +76,6 @@ inline void face_witness(const SupportPoint* w, const EpaFace& f, PenetrationRes
     r.p_B += l * (q.a - q.w);
   }
 }
-
-}  // namespace detail
 
 /// Penetration depth of the cores of `md` by the expanding polytope algorithm (van den Bergen,
 /// "Proximity queries and penetration depth computation on 3D game objects", GDC 2001), started from
@@ -161,7 +157,7 @@ template <SupportMap A, SupportMap B>
   }
 
   std::array<SupportPoint, kPenetrationMaxVertices> w;
-  std::array<detail::EpaFace, kPenetrationMaxFaces> faces;
+  std::array<EpaFace, kPenetrationMaxFaces> faces;
   std::array<std::pair<int, int>, 3 * kPenetrationMaxFaces> edges;
   for (int k = 0; k < 4; ++k) w[k] = simplex[k];
   int nw = 4;
@@ -169,8 +165,8 @@ template <SupportMap A, SupportMap B>
   const Eigen::Vector3d inside = 0.25 * (w[0].w + w[1].w + w[2].w + w[3].w);
   static constexpr int kTetra[4][3] = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
   for (const auto& t : kTetra) {
-    detail::EpaFace f;
-    if (!detail::make_face(w.data(), t[0], t[1], t[2], f)) return flat(Eigen::Vector3d::UnitZ());
+    EpaFace f;
+    if (!make_face(w.data(), t[0], t[1], t[2], f)) return flat(Eigen::Vector3d::UnitZ());
     if (f.n.dot(inside - w[t[0]].w) > 0.0) {  // orient outwards
       std::swap(f.v[1], f.v[2]);
       f.n = -f.n;
@@ -180,7 +176,7 @@ template <SupportMap A, SupportMap B>
   }
 
   double upper = INFINITY;
-  detail::EpaFace face;
+  EpaFace face;
   // Each pass adds one vertex or stops, so the loop ends within the vertex capacity.
   for (int pass = 4; pass <= kPenetrationMaxVertices; ++pass) {
     int closest = 0;
@@ -209,7 +205,7 @@ template <SupportMap A, SupportMap B>
     int ne = 0;
     int kept = 0;
     for (int k = 0; k < nf; ++k) {
-      const detail::EpaFace& f = faces[k];
+      const EpaFace& f = faces[k];
       if (k != closest && f.n.dot(p.w) - f.dist <= 0.0) {
         faces[kept++] = f;
         continue;
@@ -236,8 +232,8 @@ template <SupportMap A, SupportMap B>
     w[nw] = p;
     bool degenerate = false;
     for (int q = 0; q < ne; ++q) {
-      detail::EpaFace f;
-      if (!detail::make_face(w.data(), edges[q].first, edges[q].second, nw, f)) {
+      EpaFace f;
+      if (!make_face(w.data(), edges[q].first, edges[q].second, nw, f)) {
         degenerate = true;
         break;
       }
@@ -247,8 +243,8 @@ template <SupportMap A, SupportMap B>
     // A new point on the line of a horizon edge leaves no usable face: stop with the bounds so far.
     if (degenerate) break;
   }
-  detail::face_witness(w.data(), face, r);
+  face_witness(w.data(), face, r);
   return r;
 }
 
-}  // namespace veer::geometry
+}  // namespace veer::geometry::detail

@@ -2,7 +2,7 @@
 
 #include <Eigen/Core>
 
-namespace veer::geometry {
+namespace veer::geometry::detail {
 
 /// A closest pair of points of two segments.
 struct SegmentPairClosest {
@@ -15,4 +15,4 @@ struct SegmentPairClosest {
 [[nodiscard]] SegmentPairClosest closest_points_of_segments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                                                             const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);
 
-}  // namespace veer::geometry
+}  // namespace veer::geometry::detail

@@ -3,10 +3,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "veer/geometry/segment_pair.hpp"
+#include "veer/geometry/detail/segment_pair.hpp"
 #include "veer/geometry/support_map.hpp"
 
-namespace veer::geometry {
+namespace veer::geometry::detail {
 
 /// A point of the Minkowski difference of two cores, with the support points it came from.
 struct SupportPoint {
@@ -82,4 +82,4 @@ class MinkowskiDifference {
   Eigen::Vector3d p_AB_;
 };
 
-}  // namespace veer::geometry
+}  // namespace veer::geometry::detail

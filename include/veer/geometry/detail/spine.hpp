@@ -1,4 +1,7 @@
 #pragma once
+// The Spine type of the SupportMap concept (support_map.hpp), kept apart so that ConvexPolytope
+// can return one without including the support maps. Include support_map.hpp or
+// convex_polytope.hpp, not this header.
 
 #include <Eigen/Core>
 
