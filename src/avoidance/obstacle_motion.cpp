@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "veer/avoidance/static_obstacles.hpp"
+#include "veer/geometry/shape_bounds.hpp"
 #include "veer/perception/convex_hull.hpp"
 
 namespace veer::avoidance {
@@ -83,7 +84,7 @@ void sweep_obstacles(const perception::ObstacleSet& set, std::span<const Eigen::
         // Qhull refused the points: their bounding box still contains the swept volume.
         Eigen::AlignedBox3d box;
         for (const Eigen::Vector3d& p : points) box.extend(p);
-        o.hull_W = box_polytope(box);
+        o.hull_W = geometry::box_polytope(box);
       }
       o.aabb_W.extend(o.aabb_W.min() + shift);
       o.aabb_W.extend(o.aabb_W.max() + shift);

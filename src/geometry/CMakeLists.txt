@@ -3,6 +3,7 @@ veer_add_layer(geometry
     primitive_support.cpp
     convex_polytope.cpp
     shape.cpp
+    shape_bounds.cpp
     simplex.cpp
     segment_pair.cpp
     cylinder_step.cpp

@@ -125,19 +125,4 @@ bool contains_point(const PlacedShape& placed, const Eigen::Vector3d& p_W, doubl
   return distance_to_shape(placed.shape, p_S) <= padding;
 }
 
-double bounding_radius(const Shape& shape) {
-  struct Visitor {
-    double operator()(const Sphere& s) const { return s.radius; }
-    double operator()(const Capsule& s) const { return s.radius + 0.5 * s.length; }
-    double operator()(const Cylinder& s) const { return std::hypot(s.radius, 0.5 * s.length); }
-    double operator()(const Box& s) const { return s.half_extents.norm(); }
-    double operator()(const ConvexPolytope& s) const {
-      double r = 0.0;
-      for (const auto& v : s.vertices()) r = std::max(r, v.norm());
-      return r;
-    }
-  };
-  return std::visit(Visitor{}, shape);
-}
-
 }  // namespace veer::geometry

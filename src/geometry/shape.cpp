@@ -22,35 +22,51 @@ struct TypeName {
   throw InputError(message.str());
 }
 
-void check_positive(std::string_view where, const char* field, double value) {
-  if (!std::isfinite(value) || !(value > 0.0)) fail(where, std::string(field) + " must be finite and > 0", value);
+std::optional<DimensionProblem> need_positive(const char* field, double value) {
+  if (std::isfinite(value) && value > 0.0) return std::nullopt;
+  return DimensionProblem{field, value, false};
 }
 
-struct Validator {
-  std::string_view where;
-  void operator()(const Sphere& s) const { check_positive(where, "sphere radius", s.radius); }
-  void operator()(const Capsule& c) const {
-    check_positive(where, "capsule radius", c.radius);
-    if (!std::isfinite(c.length) || c.length < 0.0) fail(where, "capsule length must be finite and >= 0", c.length);
+struct FirstDimensionProblem {
+  std::optional<DimensionProblem> operator()(const Sphere& s) const { return need_positive("radius", s.radius); }
+  std::optional<DimensionProblem> operator()(const Capsule& c) const {
+    if (auto p = need_positive("radius", c.radius)) return p;
+    if (!std::isfinite(c.length) || c.length < 0.0) return DimensionProblem{"length", c.length, true};
+    return std::nullopt;
   }
-  void operator()(const Cylinder& c) const {
-    check_positive(where, "cylinder radius", c.radius);
-    check_positive(where, "cylinder length", c.length);
+  std::optional<DimensionProblem> operator()(const Cylinder& c) const {
+    if (auto p = need_positive("radius", c.radius)) return p;
+    return need_positive("length", c.length);
   }
-  void operator()(const Box& b) const {
-    for (int k = 0; k < 3; ++k) check_positive(where, "box size", 2.0 * b.half_extents[k]);
-  }
-  void operator()(const ConvexPolytope& p) const {
-    for (const auto& v : p.vertices()) {
-      if (!v.allFinite()) throw InputError(std::string(where) + ": convex vertex is not finite");
+  std::optional<DimensionProblem> operator()(const Box& b) const {
+    for (int k = 0; k < 3; ++k) {
+      if (auto p = need_positive("size", 2.0 * b.half_extents[k])) return p;
     }
+    return std::nullopt;
   }
+  std::optional<DimensionProblem> operator()(const ConvexPolytope&) const { return std::nullopt; }
 };
 }  // namespace
 
 const char* shape_type_name(const Shape& shape) { return std::visit(TypeName{}, shape); }
 
-void validate(const Shape& shape, std::string_view where) { std::visit(Validator{where}, shape); }
+std::optional<DimensionProblem> dimension_problem(const Shape& shape) {
+  return std::visit(FirstDimensionProblem{}, shape);
+}
+
+void validate(const Shape& shape, std::string_view where) {
+  if (const auto p = dimension_problem(shape)) {
+    fail(where,
+         std::string(shape_type_name(shape)) + " " + p->field +
+             (p->zero_allowed ? " must be finite and >= 0" : " must be finite and > 0"),
+         p->value);
+  }
+  if (const auto* polytope = std::get_if<ConvexPolytope>(&shape)) {
+    for (const auto& v : polytope->vertices()) {
+      if (!v.allFinite()) throw InputError(std::string(where) + ": convex vertex is not finite");
+    }
+  }
+}
 
 void validate(const PlacedShape& placed, std::string_view where) {
   validate(placed.shape, where);

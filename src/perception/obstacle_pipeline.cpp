@@ -9,6 +9,7 @@
 
 #include "veer/error.hpp"
 #include "veer/geometry/point_containment.hpp"
+#include "veer/geometry/shape_bounds.hpp"
 #include "veer/perception/voxel_hull.hpp"
 #include "voxel_hash_set.hpp"
 
@@ -16,25 +17,6 @@ namespace veer::perception {
 namespace {
 
 double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-// Conservative stand-in when QuickHull fails: the cluster's bounding box as a polytope.
-geometry::ConvexPolytope box_polytope(const Eigen::AlignedBox3d& box) {
-  std::vector<Eigen::Vector3d> v;
-  for (int k = 0; k < 8; ++k) v.push_back(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
-  // Corner k has bit 0 = max x, bit 1 = max y, bit 2 = max z; faces outward, counter-clockwise.
-  return geometry::ConvexPolytope(std::move(v), {{0, 2, 1},
-                                                 {1, 2, 3},
-                                                 {4, 5, 6},
-                                                 {5, 7, 6},
-                                                 {0, 1, 4},
-                                                 {1, 5, 4},
-                                                 {2, 6, 3},
-                                                 {3, 6, 7},
-                                                 {0, 4, 2},
-                                                 {2, 4, 6},
-                                                 {1, 3, 5},
-                                                 {3, 7, 5}});
-}
 
 }  // namespace
 
@@ -602,7 +584,7 @@ FrameStatus ObstaclePipeline::build_hulls(ObstacleSet& out) {
                                info.aabb_W, info.voxel_count, info.reduced_count, info.first_voxel});
     } catch (const InputError&) {
       out.status = FrameStatus::kHullFallback;
-      out.obstacles.push_back({box_polytope(info.aabb_W), info.centroid_W, info.aabb_W, info.voxel_count,
+      out.obstacles.push_back({geometry::box_polytope(info.aabb_W), info.centroid_W, info.aabb_W, info.voxel_count,
                                info.reduced_count, info.first_voxel});
     }
     out.counts.hull_vertices += out.obstacles.back().hull_W.vertex_count();

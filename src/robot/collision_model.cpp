@@ -6,12 +6,6 @@
 
 namespace veer::robot {
 
-namespace {
-
-bool positive(double v) { return std::isfinite(v) && v > 0.0; }
-
-}  // namespace
-
 int CollisionModel::count_on_link(int link) const {
   int n = 0;
   for (const auto& s : shapes) n += s.link == link ? 1 : 0;
@@ -26,23 +20,7 @@ void CollisionModel::validate(const KinematicChain& chain, const std::string& wh
     const std::string named = where + ": shape " + std::to_string(i) + " of link '" + chain.link_names()[s.link] + "'";
     if (!(std::isfinite(s.padding) && s.padding >= 0.0)) throw InputError(named + ": padding must be >= 0");
     if (!s.X_LS.matrix().allFinite()) throw InputError(named + ": pose is not finite");
-    const bool ok = std::visit(
-        [](const auto& shape) {
-          using T = std::decay_t<decltype(shape)>;
-          if constexpr (std::is_same_v<T, geometry::Sphere>) {
-            return positive(shape.radius);
-          } else if constexpr (std::is_same_v<T, geometry::Capsule>) {
-            return positive(shape.radius) && std::isfinite(shape.length) && shape.length >= 0.0;
-          } else if constexpr (std::is_same_v<T, geometry::Cylinder>) {
-            return positive(shape.radius) && positive(shape.length);
-          } else if constexpr (std::is_same_v<T, geometry::Box>) {
-            return positive(shape.half_extents.x()) && positive(shape.half_extents.y()) &&
-                   positive(shape.half_extents.z());
-          } else {
-            return false;
-          }
-        },
-        s.shape);
+    const bool ok = !std::holds_alternative<geometry::ConvexPolytope>(s.shape) && !geometry::dimension_problem(s.shape);
     if (!ok) {
       throw InputError(named + ": " + geometry::shape_type_name(s.shape) +
                        (std::holds_alternative<geometry::ConvexPolytope>(s.shape) ? " is not a link shape type"
@@ -87,27 +65,6 @@ geometry::Shape padded_enclosure(const geometry::Shape& shape, double padding) {
           return geometry::Box{s.half_extents.array() + padding};
         } else {
           throw InputError("padded_enclosure: convex polytopes are not link shapes");
-        }
-      },
-      shape);
-}
-
-double bounding_radius(const geometry::Shape& shape) {
-  return std::visit(
-      [](const auto& s) {
-        using T = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<T, geometry::Sphere>) {
-          return s.radius;
-        } else if constexpr (std::is_same_v<T, geometry::Capsule>) {
-          return s.radius + 0.5 * s.length;
-        } else if constexpr (std::is_same_v<T, geometry::Cylinder>) {
-          return std::hypot(s.radius, 0.5 * s.length);
-        } else if constexpr (std::is_same_v<T, geometry::Box>) {
-          return s.half_extents.norm();
-        } else {
-          double r = 0.0;
-          for (const auto& v : s.vertices()) r = std::max(r, v.norm());
-          return r;
         }
       },
       shape);

@@ -17,34 +17,18 @@ std::string number(double x) {
 
 bool positive(double x) { return std::isfinite(x) && x > 0.0; }
 
-// The first problem of a shape's dimensions as "<field>: <what>", or nothing; builds a string only on failure.
-struct DimensionProblem {
-  std::optional<std::string> operator()(const geometry::Sphere& s) const { return need_positive(s.radius, "radius"); }
-  std::optional<std::string> operator()(const geometry::Capsule& c) const {
-    if (auto p = need_positive(c.radius, "radius")) return p;
-    if (!(std::isfinite(c.length) && c.length >= 0.0)) {
-      return "length: must be finite and >= 0 (got " + number(c.length) + ")";
-    }
-    return std::nullopt;
-  }
-  std::optional<std::string> operator()(const geometry::Cylinder& c) const {
-    if (auto p = need_positive(c.radius, "radius")) return p;
-    return need_positive(c.length, "length");
-  }
-  std::optional<std::string> operator()(const geometry::Box& b) const {
-    for (int k = 0; k < 3; ++k) {
-      if (auto p = need_positive(2.0 * b.half_extents[k], "size")) return p;
-    }
-    return std::nullopt;
-  }
-  std::optional<std::string> operator()(const geometry::ConvexPolytope&) const {
-    return std::nullopt;  // vertices are checked when the polytope is built
-  }
-  static std::optional<std::string> need_positive(double x, const char* field) {
-    if (positive(x)) return std::nullopt;
-    return std::string(field) + ": must be positive and finite (got " + number(x) + ")";
-  }
-};
+// "<field>: <what>" for a shape's first bad dimension (geometry::dimension_problem), or nothing.
+std::optional<std::string> dimension_message(const geometry::Shape& shape) {
+  const auto p = geometry::dimension_problem(shape);
+  if (!p) return std::nullopt;
+  const char* rule = p->zero_allowed ? ": must be finite and >= 0 (got " : ": must be positive and finite (got ";
+  return std::string(p->field) + rule + number(p->value) + ")";
+}
+
+std::optional<std::string> need_positive(double x, const char* field) {
+  if (positive(x)) return std::nullopt;
+  return std::string(field) + ": must be positive and finite (got " + number(x) + ")";
+}
 
 std::optional<std::string> pose_problem(const Eigen::Isometry3d& X) {
   const Eigen::Matrix3d R = X.linear();
@@ -58,11 +42,11 @@ std::optional<std::string> pose_problem(const Eigen::Isometry3d& X) {
 
 std::optional<std::string> shape_problem(const geometry::PlacedShape& shape) {
   if (auto p = pose_problem(shape.X_WS)) return p;
-  return std::visit(DimensionProblem{}, shape.shape);
+  return dimension_message(shape.shape);
 }
 
 void require_positive(double x, std::string_view where, const char* field) {
-  if (auto p = DimensionProblem::need_positive(x, field)) throw InputError(std::string(where) + "." + *p);
+  if (auto p = need_positive(x, field)) throw InputError(std::string(where) + "." + *p);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@ veer_add_test(geometry_test
     cylinder_step_test.cpp
     distance_test.cpp
     point_containment_test.cpp
+    shape_bounds_test.cpp
   DEPS veer::geometry veer::perception)
 
 # Differential tests against FCL (test-only dependency, never linked into veer_geometry), on the

@@ -15,7 +15,4 @@ namespace veer::avoidance {
 /// the shape's index when a shape is invalid (geometry::validate).
 [[nodiscard]] perception::ObstacleSet static_obstacle_set(std::span<const geometry::PlacedShape> shapes);
 
-/// The axis-aligned box `box` (world frame) as a polytope of its 8 corners.
-[[nodiscard]] geometry::ConvexPolytope box_polytope(const Eigen::AlignedBox3d& box);
-
 }  // namespace veer::avoidance

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 
 #include "veer/geometry/shape.hpp"
+#include "veer/geometry/shape_bounds.hpp"  // bounding_radius(), the cheap rejection before contains_point()
 
 namespace veer::geometry {
 
@@ -20,9 +21,5 @@ namespace veer::geometry {
 /// True when p_W (world frame) lies inside `placed` inflated by `padding` metres (>= 0), i.e. within
 /// `padding` of the solid shape.
 [[nodiscard]] bool contains_point(const PlacedShape& placed, const Eigen::Vector3d& p_W, double padding);
-
-/// Radius (metres) of a ball centred at the origin of the shape's frame that contains the shape;
-/// lets a caller reject far points with one distance test before the exact one.
-[[nodiscard]] double bounding_radius(const Shape& shape);
 
 }  // namespace veer::geometry

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <optional>
 #include <string_view>
 #include <variant>
 
@@ -27,6 +28,18 @@ struct PlacedShape {
 
 /// Name of the shape's type as used in shape files: "sphere", "capsule", "cylinder", "box", "convex".
 [[nodiscard]] const char* shape_type_name(const Shape& shape);
+
+/// A dimension of a shape that validate() rejects.
+struct DimensionProblem {
+  const char* field{""};     ///< "radius", "length" or "size"
+  double value{0.0};         ///< the value found (metres; a box's size is twice its half extent)
+  bool zero_allowed{false};  ///< the rule broken: finite and >= 0 (a capsule's length), else finite and > 0
+};
+
+/// The first dimension of `shape` that is not finite or not positive (a capsule's length may be 0),
+/// in the order radius, length, size x/y/z; nothing for a valid shape or a polytope (its vertices
+/// are checked when it is built). The one rule every layer validates shapes by.
+[[nodiscard]] std::optional<DimensionProblem> dimension_problem(const Shape& shape);
 
 /// Throws veer::InputError, with a message starting with `where`, when the shape cannot be used:
 /// a radius, length or size that is not finite or not positive (a capsule's length may be 0).

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "veer/geometry/shape.hpp"
+#include "veer/geometry/shape_bounds.hpp"
 #include "veer/robot/forward_kinematics.hpp"
 
 namespace veer::robot {
@@ -56,7 +57,7 @@ KinematicsStatus shape_poses(const CollisionModel& model, const LinkPoses& poses
 [[nodiscard]] geometry::Shape padded_enclosure(const geometry::Shape& shape, double padding);
 
 /// Radius (m) of the smallest ball about the shape frame's origin that contains the shape.
-[[nodiscard]] double bounding_radius(const geometry::Shape& shape);
+using geometry::bounding_radius;
 
 /// Name of a shape source: "urdf", "joint_segment", "built_in", "override".
 [[nodiscard]] const char* shape_source_name(ShapeSource source);
