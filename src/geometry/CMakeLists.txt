@@ -3,9 +3,10 @@ veer_add_layer(geometry
     primitive_support.cpp
     convex_polytope.cpp
     shape.cpp
+    shape_bounds.cpp
     simplex.cpp
     segment_pair.cpp
-    rim_step.cpp
+    cylinder_step.cpp
     triangle_closest_point.cpp
     distance.cpp
     point_containment.cpp

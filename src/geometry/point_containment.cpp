@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-#include "veer/geometry/triangle_closest_point.hpp"
+#include "triangle_closest_point.hpp"
 
 namespace veer::geometry {
 namespace {
@@ -112,7 +112,7 @@ double distance_to_shape(const ConvexPolytope& shape, const Eigen::Vector3d& p_S
   if (inside) return 0.0;
   double best = std::numeric_limits<double>::infinity();
   for (const auto& t : triangles)
-    best = std::min(best, (p_S - closest_point_of_triangle(p_S, v[t[0]], v[t[1]], v[t[2]]).point).norm());
+    best = std::min(best, (p_S - detail::closest_point_of_triangle(p_S, v[t[0]], v[t[1]], v[t[2]]).point).norm());
   return best;
 }
 
@@ -123,21 +123,6 @@ double distance_to_shape(const Shape& shape, const Eigen::Vector3d& p_S) {
 bool contains_point(const PlacedShape& placed, const Eigen::Vector3d& p_W, double padding) {
   const Eigen::Vector3d p_S = placed.X_WS.inverse(Eigen::Isometry) * p_W;
   return distance_to_shape(placed.shape, p_S) <= padding;
-}
-
-double bounding_radius(const Shape& shape) {
-  struct Visitor {
-    double operator()(const Sphere& s) const { return s.radius; }
-    double operator()(const Capsule& s) const { return s.radius + 0.5 * s.length; }
-    double operator()(const Cylinder& s) const { return std::hypot(s.radius, 0.5 * s.length); }
-    double operator()(const Box& s) const { return s.half_extents.norm(); }
-    double operator()(const ConvexPolytope& s) const {
-      double r = 0.0;
-      for (const auto& v : s.vertices()) r = std::max(r, v.norm());
-      return r;
-    }
-  };
-  return std::visit(Visitor{}, shape);
 }
 
 }  // namespace veer::geometry
