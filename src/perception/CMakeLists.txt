@@ -12,5 +12,6 @@ veer_add_layer(perception
     voxel_octree.cpp
     obstacle_set.cpp
     obstacle_pipeline.cpp
+    voxel_obstacles.cpp
   PUBLIC_DEPS veer::geometry
   PRIVATE_DEPS Qhull::qhull_r octomap)
