@@ -1,5 +1,10 @@
 find_package(benchmark REQUIRED)
 
+# The scenes, voxel obstacle sets, dense ground truth and FCL conversion the tests use (veer_test_scenes).
+if(NOT TARGET veer_test_scenes)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_BINARY_DIR}/tests/support)
+endif()
+
 # veer_add_benchmark(NAME SOURCES file... DEPS target...): a Google Benchmark program.
 # Benchmarks never run as tests; scripts/bench-report runs them and writes docs/performance.md.
 function(veer_add_benchmark name)

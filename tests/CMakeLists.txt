@@ -4,12 +4,7 @@ include(GoogleTest)
 # Tests read real data from ../shared/data beside the checkout (override with VEER_SHARED_DATA).
 set(VEER_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Directory of the shared test data")
 
-add_library(veer_test_support STATIC support/test_data.cpp)
-target_include_directories(veer_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(veer_test_support PRIVATE VEER_SHARED_DATA_DIR="${VEER_SHARED_DATA_DIR}"
-                                                     VEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(veer_test_support PUBLIC GTest::gtest)
-veer_target_defaults(veer_test_support)
+add_subdirectory(support)  # veer_test_support, veer_test_scenes, veer_allocation_counter
 
 # veer_add_test(NAME SOURCES file... DEPS target...): one GoogleTest program, its cases in CTest.
 function(veer_add_test name)
@@ -32,6 +27,14 @@ function(veer_add_cli_test name)
                    "-DOUTPUT=${ARG_OUTPUT}" -P ${PROJECT_SOURCE_DIR}/tests/cli/run_cli.cmake
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
+
+# The support pieces themselves: the allocation counter in a program of its own (it replaces the
+# allocator), the scenes and the FCL conversion in another.
+find_package(fcl REQUIRED)
+veer_add_test(allocation_counter_test SOURCES support/allocation_counter_test.cpp DEPS veer_allocation_counter)
+veer_add_test(test_support_test
+  SOURCES support/voxel_boxes_test.cpp support/fcl_convex_test.cpp
+  DEPS veer_test_scenes fcl)
 
 foreach(layer IN LISTS VEER_LAYERS)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt")

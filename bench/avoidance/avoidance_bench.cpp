@@ -9,14 +9,14 @@
 #include <random>
 #include <vector>
 
-#include "collision_test_support.hpp"
 #include "fcl_ompl_replan.hpp"
+#include "support/dense_truth.hpp"
 #include "veer/avoidance/controller.hpp"
 #include "veer/collision/distance_monitor.hpp"
 #include "veer/io/scenario_file.hpp"
 #include "veer/perception/obstacle_pipeline.hpp"
-#include "veer/perception/voxel_hull.hpp"
 #include "veer/perception/voxel_key.hpp"
+#include "veer/perception/voxel_obstacles.hpp"
 #include "veer/robot/baxter.hpp"
 #include "veer/robot/forward_kinematics.hpp"
 #include "veer/robot/motion_bound.hpp"
@@ -44,21 +44,18 @@ ObstacleSet cube_set(const Vector3d& c_W, double size) {
   set.status = veer::perception::FrameStatus::kOk;
   set.resolution_m = kResolution;
   const int n = static_cast<int>(std::round(size / kResolution));
+  std::vector<veer::perception::VoxelKey> keys;
   const Vector3d lo = c_W - Vector3d::Constant(size / 2);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       for (int k = 0; k < n; ++k) {
         const Vector3d p = lo + kResolution * Vector3d(i + 0.5, j + 0.5, k + 0.5);
         veer::perception::VoxelKey key;
-        if (veer::perception::voxel_key(p.cast<float>(), 1.0 / kResolution, key)) set.voxels.push_back(key);
+        if (veer::perception::voxel_key(p.cast<float>(), 1.0 / kResolution, key)) keys.push_back(key);
       }
-  std::sort(set.voxels.begin(), set.voxels.end());
-  set.voxels.erase(std::unique(set.voxels.begin(), set.voxels.end()), set.voxels.end());
-  veer::perception::Obstacle o{veer::perception::voxel_hull(set.voxels, kResolution), c_W, {}, 0, 0, 0};
-  o.voxel_count = static_cast<int>(set.voxels.size());
-  o.voxels_after_deletion = o.voxel_count;
-  for (const Vector3d& v : o.hull_W.vertices()) o.aabb_W.extend(v);
-  set.obstacles.push_back(std::move(o));
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  veer::perception::add_voxel_obstacle(keys, set);
   return set;
 }
 

@@ -1,6 +1,5 @@
 #include "fcl_ompl_replan.hpp"
 
-#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/narrowphase/distance.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -12,6 +11,7 @@
 #include <memory>
 #include <variant>
 
+#include "support/fcl_convex.hpp"
 #include "veer/robot/forward_kinematics.hpp"
 
 namespace veer::bench {
@@ -32,13 +32,7 @@ FclOmplResult fcl_ompl_replan(const robot::RobotModel& robot, const perception::
     links.push_back(std::make_shared<fcl::Cylinderd>(c.radius + s.padding, c.length + 2.0 * s.padding));
   }
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> hulls;
-  for (const auto& o : obstacles.obstacles) {
-    auto vertices =
-        std::make_shared<std::vector<fcl::Vector3d>>(o.hull_W.vertices().begin(), o.hull_W.vertices().end());
-    auto faces = std::make_shared<std::vector<int>>();
-    for (const auto& t : o.hull_W.triangles()) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
-    hulls.push_back(std::make_shared<fcl::Convexd>(vertices, static_cast<int>(o.hull_W.triangles().size()), faces));
-  }
+  for (const auto& o : obstacles.obstacles) hulls.push_back(test::to_fcl_convex(o.hull_W));
   robot::LinkPoses poses(robot.chain);
   std::vector<Eigen::Isometry3d> X_WS(links.size());
   const double required = clearance_m + margin_m;

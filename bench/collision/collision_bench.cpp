@@ -2,7 +2,6 @@
 // queries (why the path checker uses FCL collide rather than distance), and adaptive against
 // fixed-step path checking on a suite of random paths and obstacles with dense ground truth.
 #include <benchmark/benchmark.h>
-#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/narrowphase/distance.h>
 
@@ -11,11 +10,14 @@
 #include <random>
 #include <vector>
 
+#include "support/dense_truth.hpp"
+#include "support/fcl_convex.hpp"
+#include "support/voxel_boxes.hpp"
 #include "veer/collision/distance_monitor.hpp"
 #include "veer/collision/octree_checker.hpp"
 #include "veer/collision/path_checker.hpp"
 #include "veer/perception/convex_hull.hpp"
-#include "veer/perception/voxel_hull.hpp"
+#include "veer/perception/voxel_obstacles.hpp"
 #include "veer/robot/baxter.hpp"
 
 namespace {
@@ -99,13 +101,7 @@ void BM_MonitorFcl(benchmark::State& state) {
     links.push_back(std::make_shared<fcl::Cylinderd>(c.radius + s.padding, c.length + 2.0 * s.padding));
   }
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> hulls;
-  for (const auto& o : scene.set.obstacles) {
-    auto vertices =
-        std::make_shared<std::vector<fcl::Vector3d>>(o.hull_W.vertices().begin(), o.hull_W.vertices().end());
-    auto faces = std::make_shared<std::vector<int>>();
-    for (const auto& t : o.hull_W.triangles()) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
-    hulls.push_back(std::make_shared<fcl::Convexd>(vertices, static_cast<int>(o.hull_W.triangles().size()), faces));
-  }
+  for (const auto& o : scene.set.obstacles) hulls.push_back(test::to_fcl_convex(o.hull_W));
   robot::LinkPoses poses(scene.robot.chain);
   std::vector<Eigen::Isometry3d> X_WS(links.size());
   std::size_t f = 0;
@@ -152,56 +148,17 @@ struct Suite {
 
 constexpr double kVoxel = 0.01;
 
-perception::ObstacleSet box_set(const std::vector<std::pair<Eigen::Vector3i, Eigen::Vector3i>>& boxes,
-                                std::vector<geometry::PlacedShape>& shapes) {
-  perception::ObstacleSet set;
-  set.status = perception::FrameStatus::kOk;
-  set.resolution_m = kVoxel;
-  for (const auto& [lo, hi] : boxes) {
-    const int first = static_cast<int>(set.voxels.size());
-    for (int x = lo.x(); x <= hi.x(); ++x)
-      for (int y = lo.y(); y <= hi.y(); ++y)
-        for (int z = lo.z(); z <= hi.z(); ++z) {
-          set.voxels.push_back(
-              {static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), static_cast<std::uint16_t>(z)});
-        }
-    const std::span<const perception::VoxelKey> keys(set.voxels.data() + first, set.voxels.size() - first);
-    const Vector3d min_W = (lo.cast<double>().array() - 32768.0) * kVoxel;
-    const Vector3d max_W = (hi.cast<double>().array() - 32767.0) * kVoxel;
-    set.obstacles.push_back({perception::voxel_hull(keys, kVoxel), 0.5 * (min_W + max_W),
-                             Eigen::AlignedBox3d(min_W, max_W), static_cast<int>(keys.size()),
-                             static_cast<int>(keys.size()), first});
-    geometry::PlacedShape p{geometry::Box::from_size(max_W - min_W)};
-    p.X_WS.translation() = 0.5 * (min_W + max_W);
-    shapes.push_back(p);
-  }
-  return set;
+// The obstacle set of the voxel boxes and, into `shapes`, the boxes as shapes (for the ground truth).
+perception::ObstacleSet box_set(const std::vector<test::VoxelBox>& boxes, std::vector<geometry::PlacedShape>& shapes) {
+  for (const auto& b : boxes) shapes.push_back(b.shape(kVoxel));
+  return test::make_obstacles(boxes, kVoxel);
 }
 
+// Dense ground truth: whether the arm touches one of `shapes` on `path` (no link point moves more than
+// 0.5 mm between samples).
 bool dense_collides(const Suite& suite, const robot::MotionBound& bound, const std::vector<VectorXd>& path,
                     const std::vector<geometry::PlacedShape>& shapes) {
-  const auto& model = suite.robot.collision;
-  robot::LinkPoses poses(suite.robot.chain);
-  for (std::size_t seg = 0; seg + 1 < path.size(); ++seg) {
-    const VectorXd& a = path[seg];
-    const VectorXd& b = path[seg + 1];
-    const double travel = bound.bound(std::span<const double>(a.data(), 7), std::span<const double>(b.data(), 7));
-    const int n = std::max(1, static_cast<int>(std::ceil(travel / 5e-4)));
-    for (int i = 0; i <= n; ++i) {
-      const VectorXd q = a + (static_cast<double>(i) / n) * (b - a);
-      robot::forward_kinematics(suite.robot.chain, std::span<const double>(q.data(), 7), poses);
-      for (const auto& s : model.shapes) {
-        const geometry::PlacedShape link{s.shape, poses.X_WL[s.link] * s.X_LS, s.padding};
-        for (const auto& o : shapes) {
-          geometry::DistanceCache cache;
-          geometry::DistanceOptions options;
-          options.cutoff = 0.0;
-          if (geometry::distance(link, o, options, cache).distance < 0.0) return true;
-        }
-      }
-    }
-  }
-  return false;
+  return test::dense_truth(suite.robot.chain, suite.robot.collision, bound, path, shapes, 0.0, 5e-4).collides;
 }
 
 collision::PathCheckOptions fixed(double step) {
@@ -236,7 +193,7 @@ const Suite& suite() {
         step *= 0.6 / std::max(0.6, step.norm());
         c.path.push_back(c.path.back() + step);
       }
-      std::vector<std::pair<Eigen::Vector3i, Eigen::Vector3i>> boxes;
+      std::vector<test::VoxelBox> boxes;
       const int count = 1 + static_cast<int>(unit(rng) * 2);
       robot::LinkPoses poses(chain);
       while (static_cast<int>(boxes.size()) < count) {
@@ -267,16 +224,11 @@ const Suite& suite() {
             half[k] = 0.01 + 0.02 * unit(rng);
           }
         }
-        Eigen::Vector3i lo, hi;
-        for (int k = 0; k < 3; ++k) {
-          lo[k] = static_cast<int>(std::floor((p[k] - half[k]) / kVoxel)) + 32768;
-          hi[k] = std::max(lo[k], static_cast<int>(std::ceil((p[k] + half[k]) / kVoxel)) + 32767);
-        }
+        const test::VoxelBox box = test::voxel_box(p - half, p + half, kVoxel);
         // The arm must start clear of every obstacle (it is where the arm is now).
-        std::vector<geometry::PlacedShape> one;
-        (void)box_set({{lo, hi}}, one);
+        const std::vector<geometry::PlacedShape> one = {box.shape(kVoxel)};
         if (dense_collides(suite, bound, {c.path[0], c.path[0]}, one)) continue;
-        boxes.emplace_back(lo, hi);
+        boxes.push_back(box);
       }
       std::vector<geometry::PlacedShape> shapes;
       c.set = box_set(boxes, shapes);
@@ -381,6 +333,7 @@ struct OctreeScene {
     const Vector3d p = X_WS[5].translation() + Vector3d(0.0, 0.0, 0.06 + 0.02 + 0.05 + 0.12);
     set.status = perception::FrameStatus::kOk;
     set.resolution_m = 0.02;
+    std::vector<perception::VoxelKey> keys;
     const int r = 6;
     for (int x = -r; x <= r; ++x)
       for (int y = -r; y <= r; ++y)
@@ -390,12 +343,11 @@ struct OctreeScene {
           if (!perception::voxel_key(Eigen::Vector3f(p.cast<float>() + 0.02f * Eigen::Vector3f(x, y, z)), 50.0, k)) {
             continue;
           }
-          set.voxels.push_back(k);
+          keys.push_back(k);
         }
-    std::sort(set.voxels.begin(), set.voxels.end());
-    set.voxels.erase(std::unique(set.voxels.begin(), set.voxels.end()), set.voxels.end());
-    set.obstacles.push_back({perception::voxel_hull(set.voxels, 0.02), p, Eigen::AlignedBox3d(p, p),
-                             static_cast<int>(set.voxels.size()), static_cast<int>(set.voxels.size()), 0});
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    perception::add_voxel_obstacle(keys, set);
   }
 };
 

@@ -2,4 +2,4 @@
 find_package(fcl REQUIRED)
 veer_add_benchmark(geometry_bench
   SOURCES distance_bench.cpp
-  DEPS veer::geometry veer::perception fcl)
+  DEPS veer::geometry veer::perception veer_test_scenes fcl)

@@ -1,5 +1,5 @@
 // veer's GJK/EPA against FCL 0.7's fcl::distance (both GJK solvers) on the forearm scene of
-// scene.hpp: same shapes, same poses, one query per benchmark iteration.
+// tests/support/forearm_scene.hpp: same shapes, same poses, one query per benchmark iteration.
 #include <benchmark/benchmark.h>
 
 #include <fcl/fcl.h>
@@ -8,7 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "scene.hpp"
+#include "support/fcl_convex.hpp"
+#include "support/forearm_scene.hpp"
 
 namespace veer::bench {
 namespace {
@@ -17,6 +18,13 @@ using geometry::ConvexPolytope;
 using geometry::DistanceCache;
 using geometry::DistanceOptions;
 using geometry::DistanceResult;
+using test::Case;
+using test::Certificate;
+using test::certify;
+using test::forearm_hull;
+using test::kArm;
+using test::poses;
+using test::warm_sequence;
 
 constexpr int kPoseCount = 512;
 constexpr std::array<int, 4> kHullSizes = {32, 128, 512, 2048};
@@ -28,19 +36,12 @@ struct Scene {
   std::vector<Eigen::Isometry3d> sequence;
 };
 
-std::shared_ptr<fcl::Convexd> to_fcl(const ConvexPolytope& p) {
-  auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>(p.vertices().begin(), p.vertices().end());
-  auto faces = std::make_shared<std::vector<int>>();
-  for (const auto& t : p.triangles()) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
-  return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(p.triangles().size()), faces);
-}
-
 const Scene& scene(int n) {
   static std::map<int, Scene> scenes;
   auto it = scenes.find(n);
   if (it != scenes.end()) return it->second;
   Scene s{forearm_hull(n, 1000 + n), nullptr, {}, {}};
-  s.fcl_hull = to_fcl(s.hull);
+  s.fcl_hull = test::to_fcl_convex(s.hull);
   s.poses[Case::kSeparated] = poses(s.hull, Case::kSeparated, kPoseCount, 1);
   s.poses[Case::kNearTouching] = poses(s.hull, Case::kNearTouching, kPoseCount, 2);
   s.poses[Case::kPenetrating] = poses(s.hull, Case::kPenetrating, kPoseCount, 3);

@@ -6,6 +6,4 @@ veer_add_test(avoidance_test
     obstacle_motion_test.cpp
     controller_test.cpp
     global_path_test.cpp
-  DEPS veer::avoidance veer::io)
-# Reuses the collision tests' voxel boxes and dense ground truth.
-target_include_directories(avoidance_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/collision)
+  DEPS veer::avoidance veer::io veer_test_scenes)

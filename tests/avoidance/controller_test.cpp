@@ -7,7 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "collision_test_support.hpp"
+#include "support/dense_truth.hpp"
+#include "support/voxel_boxes.hpp"
 #include "veer/avoidance/static_obstacles.hpp"
 #include "veer/error.hpp"
 #include "veer/robot/baxter.hpp"

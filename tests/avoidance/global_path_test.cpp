@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "collision_test_support.hpp"
+#include "support/dense_truth.hpp"
 #include "veer/error.hpp"
 #include "veer/io/scenario_file.hpp"
 #include "veer/robot/baxter.hpp"

@@ -5,7 +5,8 @@
 
 #include <random>
 
-#include "collision_test_support.hpp"
+#include "support/dense_truth.hpp"
+#include "support/voxel_boxes.hpp"
 #include "veer/avoidance/static_obstacles.hpp"
 #include "veer/robot/baxter.hpp"
 #include "veer/robot/motion_bound.hpp"

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "collision_test_support.hpp"
+#include "support/voxel_boxes.hpp"
 #include "veer/geometry/distance.hpp"
 
 namespace veer::avoidance {

@@ -4,9 +4,9 @@ veer_add_test(collision_test
     safe_distance_test.cpp
     octree_checker_test.cpp
     path_checker_test.cpp
-  DEPS veer::collision)
+  DEPS veer::collision veer_test_scenes)
 
-# Its own program: it replaces the global operator new to count allocations on the hot path.
+# Its own program: it links the allocation counter, which replaces the global operator new.
 veer_add_test(collision_allocation_test
   SOURCES allocation_test.cpp
-  DEPS veer::collision)
+  DEPS veer::collision veer_allocation_counter)

@@ -1,34 +1,13 @@
-// The per-frame DistanceMonitor never allocates after warm-up: the global operator new of this
-// program counts allocations while a hot loop runs.
+// The per-frame DistanceMonitor never allocates after warm-up: the allocation counter linked into
+// this program counts allocations while a hot loop runs.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <random>
 
+#include "support/allocation_counter.hpp"
 #include "veer/collision/distance_monitor.hpp"
 #include "veer/perception/convex_hull.hpp"
 #include "veer/robot/baxter.hpp"
-
-namespace {
-std::atomic<long> allocations{0};
-}  // namespace
-
-// These replacements pair malloc with free by design; GCC, once it inlines them into a new-expression, takes the
-// pair for a mismatch.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace veer::collision {
 namespace {
@@ -55,24 +34,24 @@ TEST(Allocation, MonitorHotPathDoesNotAllocate) {
   monitor.set_obstacles(set);
   (void)monitor.measure(q);  // warm-up
   double sink = 0.0;
-  const long before = allocations.load();
-  for (int i = 0; i < 200; ++i) {
-    q[i % 7] += 0.01;
-    monitor.set_obstacles(set);
-    sink += monitor.measure(q).distance;
-    MeasureRequest request;
-    request.per_link = true;
-    request.link_cutoff_m = cutoff;
-    request.obstacle_margin_m = 0.01;
-    sink += monitor.measure(q, request).link_distance[5];
+  {
+    test::ExpectNoAllocation guard("the hot loop");
+    for (int i = 0; i < 200; ++i) {
+      q[i % 7] += 0.01;
+      monitor.set_obstacles(set);
+      sink += monitor.measure(q).distance;
+      MeasureRequest request;
+      request.per_link = true;
+      request.link_cutoff_m = cutoff;
+      request.obstacle_margin_m = 0.01;
+      sink += monitor.measure(q, request).link_distance[5];
+    }
   }
-  const long after = allocations.load();
-  EXPECT_EQ(after - before, 0) << "allocations in the hot loop";
   EXPECT_TRUE(std::isfinite(sink));
   // The counter works: a vector allocates.
-  const long probe = allocations.load();
+  const long probe = test::allocation_count();
   auto* v = new std::vector<double>(10);
-  EXPECT_GT(allocations.load(), probe);
+  EXPECT_GT(test::allocation_count(), probe);
   delete v;
 }
 

@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "collision_test_support.hpp"
+#include "support/dense_truth.hpp"
 #include "veer/perception/convex_hull.hpp"
 #include "veer/robot/baxter.hpp"
 

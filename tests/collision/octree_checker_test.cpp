@@ -6,8 +6,8 @@
 
 #include <random>
 
-#include "collision_test_support.hpp"
 #include "veer/collision/distance_monitor.hpp"
+#include "veer/perception/voxel_obstacles.hpp"
 #include "veer/perception/voxel_octree.hpp"
 #include "veer/robot/baxter.hpp"
 
@@ -79,9 +79,7 @@ TEST(OctreeChecker, AgreesWithBruteForceAndTheHull) {
     perception::ObstacleSet set;
     set.status = perception::FrameStatus::kOk;
     set.resolution_m = kResolution;
-    set.voxels = blob(rng, p);
-    set.obstacles.push_back({perception::voxel_hull(set.voxels, kResolution), p, Eigen::AlignedBox3d(p, p),
-                             static_cast<int>(set.voxels.size()), static_cast<int>(set.voxels.size()), 0});
+    perception::add_voxel_obstacle(blob(rng, p), set);
     octree.set_octree(set.octree());
     ASSERT_TRUE(octree.has_voxels());
     monitor.set_obstacles(set);

@@ -6,7 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "collision_test_support.hpp"
+#include "support/dense_truth.hpp"
+#include "support/voxel_boxes.hpp"
 #include "veer/robot/baxter.hpp"
 
 namespace veer::collision {

@@ -14,5 +14,4 @@ veer_add_test(geometry_test
 find_package(fcl REQUIRED)
 veer_add_test(geometry_fcl_test
   SOURCES fcl_agreement_test.cpp
-  DEPS veer::geometry veer::perception fcl)
-target_include_directories(geometry_fcl_test PRIVATE ${PROJECT_SOURCE_DIR}/bench/geometry)
+  DEPS veer::geometry veer::perception veer_test_scenes fcl)

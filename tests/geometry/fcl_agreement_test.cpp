@@ -1,22 +1,18 @@
-// veer against FCL 0.7 (test-only dependency) on the benchmark's forearm scene: where the two
+// veer against FCL 0.7 (test-only dependency) on the benchmark's forearm scene (tests/support): where the two
 // disagree, veer's certified interval (witness gap above, separating plane below; checked without
 // GJK) shows which side is right.
 #include <gtest/gtest.h>
 
 #include <fcl/fcl.h>
 
-#include "scene.hpp"
+#include "support/fcl_convex.hpp"
+#include "support/forearm_scene.hpp"
 
 namespace veer::geometry {
 namespace {
 
 struct FclScene {
-  explicit FclScene(int n) : hull(bench::forearm_hull(n, 1000 + n)) {
-    auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>(hull.vertices().begin(), hull.vertices().end());
-    auto faces = std::make_shared<std::vector<int>>();
-    for (const auto& t : hull.triangles()) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
-    convex = std::make_shared<fcl::Convexd>(vertices, static_cast<int>(hull.triangles().size()), faces);
-  }
+  explicit FclScene(int n) : hull(test::forearm_hull(n, 1000 + n)), convex(test::to_fcl_convex(hull)) {}
   double fcl_distance(const Eigen::Isometry3d& X_WC, fcl::GJKSolverType solver, double tolerance) const {
     fcl::DistanceRequestd request(true, false, 0.0, 0.0, tolerance, solver);
     fcl::DistanceResultd result;
@@ -25,21 +21,21 @@ struct FclScene {
   }
   DistanceResult veer_distance(const Eigen::Isometry3d& X_WC) const {
     DistanceCache cache;
-    return distance(support_map(bench::kArm), X_WC, support_map(hull), Eigen::Isometry3d::Identity(), {}, cache);
+    return distance(support_map(test::kArm), X_WC, support_map(hull), Eigen::Isometry3d::Identity(), {}, cache);
   }
   ConvexPolytope hull;
   std::shared_ptr<fcl::Convexd> convex;
-  fcl::Cylinderd arm{bench::kArm.radius, bench::kArm.length};
+  fcl::Cylinderd arm{test::kArm.radius, test::kArm.length};
 };
 
 TEST(FclAgreement, SeparatedPosesAgreeWhenFclConvergesTightly) {
   for (int n : {32, 512}) {
     const FclScene s(n);
-    const auto poses = bench::poses(s.hull, bench::Case::kSeparated, 100, 7);
+    const auto poses = test::poses(s.hull, test::Case::kSeparated, 100, 7);
     for (std::size_t k = 0; k < poses.size(); ++k) {
       const DistanceResult r = s.veer_distance(poses[k]);
       ASSERT_EQ(r.status, DistanceStatus::kSeparated);
-      const bench::Certificate cert = bench::certify(s.hull, poses[k], r);
+      const test::Certificate cert = test::certify(s.hull, poses[k], r);
       EXPECT_LE(cert.upper - cert.lower, 1e-8) << "seed 7 n " << n << " pose " << k;
       EXPECT_NEAR(s.fcl_distance(poses[k], fcl::GST_INDEP, 1e-9), r.distance, 1e-7) << "seed 7 n " << n << " " << k;
       EXPECT_NEAR(s.fcl_distance(poses[k], fcl::GST_LIBCCD, 1e-9), r.distance, 1e-6) << "seed 7 n " << n << " " << k;
@@ -52,11 +48,11 @@ TEST(FclAgreement, EveryDisagreementWithFclDefaultsIsFclsError) {
   // can be off by tens of micrometres. Each disagreement beyond 1e-6 m must fall outside veer's
   // certified interval, i.e. be provably FCL's error.
   const FclScene s(128);
-  const auto poses = bench::poses(s.hull, bench::Case::kSeparated, 200, 8);
+  const auto poses = test::poses(s.hull, test::Case::kSeparated, 200, 8);
   int disagreements = 0;
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const DistanceResult r = s.veer_distance(poses[k]);
-    const bench::Certificate cert = bench::certify(s.hull, poses[k], r);
+    const test::Certificate cert = test::certify(s.hull, poses[k], r);
     for (auto solver : {fcl::GST_LIBCCD, fcl::GST_INDEP}) {
       const double d = s.fcl_distance(poses[k], solver, 1e-6);
       if (std::abs(d - r.distance) <= 1e-6) continue;
@@ -70,7 +66,7 @@ TEST(FclAgreement, EveryDisagreementWithFclDefaultsIsFclsError) {
 
 TEST(FclAgreement, CylinderHullPenetrationDepthSeparatesExactly) {
   const FclScene s(128);
-  const auto poses = bench::poses(s.hull, bench::Case::kPenetrating, 50, 9);
+  const auto poses = test::poses(s.hull, test::Case::kPenetrating, 50, 9);
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const DistanceResult r = s.veer_distance(poses[k]);
     ASSERT_EQ(r.status, DistanceStatus::kPenetrating) << "seed 9 pose " << k;
@@ -97,17 +93,17 @@ TEST(ForearmScene, NearTouchingAnswersAreCertifiedInEitherOrder) {
   // as either shape of the query.
   for (int n : {128, 2048}) {
     const FclScene s(n);
-    const auto poses = bench::poses(s.hull, bench::Case::kNearTouching, 60, 10);
+    const auto poses = test::poses(s.hull, test::Case::kNearTouching, 60, 10);
     for (std::size_t k = 0; k < poses.size(); ++k) {
       const DistanceResult r = s.veer_distance(poses[k]);
       ASSERT_TRUE(r.status == DistanceStatus::kSeparated || r.status == DistanceStatus::kTouching)
           << "seed 10 n " << n << " pose " << k;
-      const bench::Certificate cert = bench::certify(s.hull, poses[k], r);
+      const test::Certificate cert = test::certify(s.hull, poses[k], r);
       EXPECT_LE(cert.upper - cert.lower, 1e-8) << "seed 10 n " << n << " pose " << k;
       EXPECT_GE(r.distance, cert.lower - 1e-12) << "seed 10 n " << n << " pose " << k;
       DistanceCache cache;
       const DistanceResult swapped =
-          distance(support_map(s.hull), Eigen::Isometry3d::Identity(), support_map(bench::kArm), poses[k], {}, cache);
+          distance(support_map(s.hull), Eigen::Isometry3d::Identity(), support_map(test::kArm), poses[k], {}, cache);
       EXPECT_NEAR(swapped.distance, r.distance, 2e-9) << "seed 10 n " << n << " pose " << k;
       // FCL agrees, or its answer is provably wrong (outside the certified interval).
       const double fcl = s.fcl_distance(poses[k], fcl::GST_INDEP, 1e-9);
@@ -122,16 +118,16 @@ TEST(ForearmScene, WarmSequenceGivesTheColdAnswer) {
   // The benchmark's warm-started loop (1 mm per query, cylinder as A): warm queries start with the
   // cylinder step on the cached simplex; they must give the cold answer and stay certified.
   const FclScene s(128);
-  const auto sequence = bench::warm_sequence(s.hull, 150, 11);
+  const auto sequence = test::warm_sequence(s.hull, 150, 11);
   ASSERT_GT(sequence.size(), 200u);
   DistanceCache warm;
   for (std::size_t k = 0; k < sequence.size(); ++k) {
     const DistanceResult w =
-        distance(support_map(bench::kArm), sequence[k], support_map(s.hull), Eigen::Isometry3d::Identity(), {}, warm);
+        distance(support_map(test::kArm), sequence[k], support_map(s.hull), Eigen::Isometry3d::Identity(), {}, warm);
     const DistanceResult c = s.veer_distance(sequence[k]);
     EXPECT_EQ(w.status, c.status) << "seed 11 step " << k;
     EXPECT_NEAR(w.distance, c.distance, 2e-9) << "seed 11 step " << k;
-    const bench::Certificate cert = bench::certify(s.hull, sequence[k], w);
+    const test::Certificate cert = test::certify(s.hull, sequence[k], w);
     EXPECT_LE(cert.upper - cert.lower, 1e-8) << "seed 11 step " << k;
   }
 }

@@ -23,4 +23,4 @@ target_include_directories(perception_test PRIVATE ${PROJECT_SOURCE_DIR}/src/per
 
 veer_add_test(perception_alloc_test
   SOURCES obstacle_pipeline_alloc_test.cpp
-  DEPS veer::perception veer_perception_test_support)
+  DEPS veer::perception veer_perception_test_support veer_allocation_counter)

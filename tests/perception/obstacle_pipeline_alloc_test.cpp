@@ -1,29 +1,10 @@
-// The per-frame stages before the hull allocate nothing after warm-up. This program replaces the
-// global operator new to count allocations, so it is its own test binary.
+// The per-frame stages before the hull allocate nothing after warm-up. This program links the
+// allocation counter (it replaces the global operator new), so it is its own test binary.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "support/allocation_counter.hpp"
 #include "support/synthetic_scene.hpp"
 #include "veer/perception/obstacle_pipeline.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-// These replacements pair malloc with free by design; GCC, once it inlines them into a new-expression, takes the
-// pair for a mismatch.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace veer::perception {
 namespace {
@@ -44,9 +25,10 @@ TEST(ObstaclePipelineAllocations, StagesBeforeTheHullAllocateNothingAfterWarmUp)
   ASSERT_EQ(pipeline.process(b, camera, scene.X_WC, scene.robot, 0.0, out), FrameStatus::kOk);
   ASSERT_EQ(out.obstacles.size(), 2u);
   for (const DepthImage* frame : {&a, &b}) {
-    const long before = g_allocations.load();
-    ASSERT_EQ(pipeline.prepare(*frame, camera, scene.X_WC, scene.robot, 1.0, out), FrameStatus::kOk);
-    EXPECT_EQ(g_allocations.load() - before, 0);
+    {
+      test::ExpectNoAllocation guard("prepare()");
+      ASSERT_EQ(pipeline.prepare(*frame, camera, scene.X_WC, scene.robot, 1.0, out), FrameStatus::kOk);
+    }
     ASSERT_EQ(pipeline.build_hulls(out), FrameStatus::kOk);  // allocates (Qhull, polytopes): not counted
   }
 }

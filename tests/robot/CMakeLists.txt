@@ -13,7 +13,7 @@ veer_add_test(robot_test
     motion_bound_test.cpp
   DEPS veer::robot urdfdom::urdfdom_model)
 
-# Its own program: it replaces the global operator new to count allocations on the hot paths.
+# Its own program: it links the allocation counter, which replaces the global operator new.
 veer_add_test(robot_allocation_test
   SOURCES allocation_test.cpp
-  DEPS veer::robot)
+  DEPS veer::robot veer_allocation_counter)

@@ -1,36 +1,15 @@
-// The per-frame calls of the robot layer never allocate: the global operator new of this program
-// counts allocations while a hot loop runs.
+// The per-frame calls of the robot layer never allocate: the allocation counter linked into this
+// program counts allocations while a hot loop runs.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <random>
 
+#include "support/allocation_counter.hpp"
 #include "veer/robot/baxter.hpp"
 #include "veer/robot/collision_model.hpp"
 #include "veer/robot/forward_kinematics.hpp"
 #include "veer/robot/jacobian.hpp"
 #include "veer/robot/motion_bound.hpp"
-
-namespace {
-std::atomic<long> allocations{0};
-}  // namespace
-
-// These replacements pair malloc with free by design; GCC, once it inlines them into a new-expression, takes the
-// pair for a mismatch.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace veer::robot {
 namespace {
@@ -46,24 +25,24 @@ TEST(Allocation, HotPathsDoNotAllocate) {
   std::vector<double> clearance(robot.chain.link_count(), 0.05);
   Eigen::Vector3d v;
   double sink = 0.0;
-  const long before = allocations.load();
-  for (int i = 0; i < 100; ++i) {
-    q[i % 7] += 0.01;
-    ASSERT_EQ(forward_kinematics(robot.chain, q, poses), KinematicsStatus::kOk);
-    ASSERT_EQ(shape_poses(robot.collision, poses, X_WS), KinematicsStatus::kOk);
-    ASSERT_EQ(geometric_jacobian(robot.chain, poses, 10, poses.X_WL[10].translation(), J), KinematicsStatus::kOk);
-    ASSERT_EQ(point_velocity(robot.chain, poses, 10, poses.X_WL[10].translation(), q_b, v), KinematicsStatus::kOk);
-    sink += bound.bound(q, q_b) + bound.bound(poses, q, q_b) + bound.max_step(poses, q, q_b, clearance) +
-            bound.max_step(10, poses, q, q_b, 0.05) + v.x() + J(0, 0) + X_WS[3](0, 3);
+  {
+    test::ExpectNoAllocation guard("the hot loop");
+    for (int i = 0; i < 100; ++i) {
+      q[i % 7] += 0.01;
+      ASSERT_EQ(forward_kinematics(robot.chain, q, poses), KinematicsStatus::kOk);
+      ASSERT_EQ(shape_poses(robot.collision, poses, X_WS), KinematicsStatus::kOk);
+      ASSERT_EQ(geometric_jacobian(robot.chain, poses, 10, poses.X_WL[10].translation(), J), KinematicsStatus::kOk);
+      ASSERT_EQ(point_velocity(robot.chain, poses, 10, poses.X_WL[10].translation(), q_b, v), KinematicsStatus::kOk);
+      sink += bound.bound(q, q_b) + bound.bound(poses, q, q_b) + bound.max_step(poses, q, q_b, clearance) +
+              bound.max_step(10, poses, q, q_b, 0.05) + v.x() + J(0, 0) + X_WS[3](0, 3);
+    }
   }
-  const long after = allocations.load();
-  EXPECT_EQ(after - before, 0) << "allocations in the hot loop";
   EXPECT_TRUE(std::isfinite(sink));
   // The counter works: a vector allocates.
-  const long probe = allocations.load();
+  const long probe = test::allocation_count();
   std::vector<double>* v2 = new std::vector<double>(10);
   delete v2;
-  EXPECT_GT(allocations.load(), probe);
+  EXPECT_GT(test::allocation_count(), probe);
 }
 
 }  // namespace

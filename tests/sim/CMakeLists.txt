@@ -6,10 +6,11 @@ veer_add_test(sim_test
     scene_test.cpp
   DEPS veer::sim)
 
-# Replaces the global operator new to count allocations: a program of its own, so no other test is affected.
+# Links the allocation counter, which replaces the global operator new: a program of its own, so no other test
+# is affected.
 veer_add_test(sim_no_allocation_test
   SOURCES no_allocation_test.cpp
-  DEPS veer::sim)
+  DEPS veer::sim veer_allocation_counter)
 
 # Scenario files, ground truth, the learned empty cell, the closed loop and the scenario suite.
 veer_add_test(sim_closed_loop_test

@@ -1,30 +1,11 @@
 // The camera's per-frame path must not allocate after its first frame (the simulator renders 30 frames per
-// simulated second). This file replaces the global operator new of the test program to count allocations.
+// simulated second). The allocation counter linked into this program counts allocations.
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "support/allocation_counter.hpp"
 #include "veer/sim/depth_camera_sim.hpp"
 #include "veer/sim/scene.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// These replacements pair malloc with free by design; GCC, once it inlines them into a new-expression, takes the
-// pair for a mismatch.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace veer::sim {
 namespace {
@@ -45,16 +26,17 @@ TEST(DepthCameraSim, RendersWithoutAllocatingAfterTheFirstFrame) {
   scene.obstacle_velocities_at(0.0, velocities);
   camera.render(shapes, X_WC, frame_seed(1, 0), metres);
   camera.render(shapes, X_WC, frame_seed(1, 0), millimetres);
-  const long before = g_allocations.load();
   int valid = 0;
-  for (int frame = 1; frame < 5; ++frame) {
-    const double t = frame / 30.0;
-    scene.shapes_at(t, shapes);
-    scene.obstacle_velocities_at(t, velocities);
-    valid += camera.render(shapes, X_WC, frame_seed(1, frame), metres).valid_pixels;
-    valid += camera.render(shapes, X_WC, frame_seed(1, frame), millimetres).valid_pixels;
+  {
+    test::ExpectNoAllocation guard("frames 1-4");
+    for (int frame = 1; frame < 5; ++frame) {
+      const double t = frame / 30.0;
+      scene.shapes_at(t, shapes);
+      scene.obstacle_velocities_at(t, velocities);
+      valid += camera.render(shapes, X_WC, frame_seed(1, frame), metres).valid_pixels;
+      valid += camera.render(shapes, X_WC, frame_seed(1, frame), millimetres).valid_pixels;
+    }
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_GT(valid, 8 * 10000);  // the frames did render something
 }
 

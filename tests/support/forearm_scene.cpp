@@ -1,24 +1,13 @@
-// The benchmark's scene, shared with the FCL agreement test: a forearm-sized cylinder against the
-// hull of points on a human-forearm ellipsoid, and pose sets for separated, near-touching,
-// penetrating and warm-started (1 mm per step) queries. Fixed seeds: same poses on every run.
-#pragma once
+#include "support/forearm_scene.hpp"
 
-#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
-#include <random>
-#include <vector>
 
-#include "veer/geometry/distance.hpp"
 #include "veer/perception/convex_hull.hpp"
 
-namespace veer::bench {
+namespace veer::test {
 
-inline const geometry::Cylinder kArm{0.06, 0.35};                 // radius, length (m)
-inline const Eigen::Vector3d kForearmSemiAxes{0.05, 0.08, 0.25};  // m
-inline constexpr double kNearTouchingMax = 1e-3;                  // m
-
-/// Hull of `n` random points on the forearm ellipsoid (every such point is a hull vertex).
-inline geometry::ConvexPolytope forearm_hull(int n, unsigned seed) {
+geometry::ConvexPolytope forearm_hull(int n, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g;
   std::vector<Eigen::Vector3d> points;
@@ -28,17 +17,14 @@ inline geometry::ConvexPolytope forearm_hull(int n, unsigned seed) {
   return perception::convex_hull(points);
 }
 
-/// Signed distance of the arm at X_WC to the hull at the origin (tight tolerance, cold).
-inline double arm_distance(const geometry::ConvexPolytope& hull, const Eigen::Isometry3d& X_WC) {
+double arm_distance(const geometry::ConvexPolytope& hull, const Eigen::Isometry3d& X_WC) {
   geometry::DistanceCache cache;
   return geometry::distance(geometry::support_map(kArm), X_WC, geometry::support_map(hull),
                             Eigen::Isometry3d::Identity(), {}, cache)
       .distance;
 }
 
-/// A random arm pose whose centre lies on a random ray from the hull's centre, at the point of the
-/// ray where the signed distance equals `target` (bisection: the distance grows along the ray).
-inline Eigen::Isometry3d pose_at_distance(const geometry::ConvexPolytope& hull, std::mt19937& rng, double target) {
+Eigen::Isometry3d pose_at_distance(const geometry::ConvexPolytope& hull, std::mt19937& rng, double target) {
   std::normal_distribution<double> g;
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized().toRotationMatrix();
@@ -54,10 +40,7 @@ inline Eigen::Isometry3d pose_at_distance(const geometry::ConvexPolytope& hull, 
   return X;
 }
 
-enum class Case { kSeparated, kNearTouching, kPenetrating };
-
-/// `count` poses of the arm for a case: (a) 0.01-0.5 m apart, (b) 0-1 mm apart, (c) 1-20 mm deep.
-inline std::vector<Eigen::Isometry3d> poses(const geometry::ConvexPolytope& hull, Case c, int count, unsigned seed) {
+std::vector<Eigen::Isometry3d> poses(const geometry::ConvexPolytope& hull, Case c, int count, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> separated(0.01, 0.5);
   std::uniform_real_distribution<double> near(1e-6, kNearTouchingMax);
@@ -70,10 +53,7 @@ inline std::vector<Eigen::Isometry3d> poses(const geometry::ConvexPolytope& hull
   return out;
 }
 
-/// A closed loop of poses, each 1 mm (translation) and 0.1 degree (rotation) from the previous,
-/// wandering 5-150 mm from the hull: out along a random walk, then back the same way.
-inline std::vector<Eigen::Isometry3d> warm_sequence(const geometry::ConvexPolytope& hull, int half_length,
-                                                    unsigned seed) {
+std::vector<Eigen::Isometry3d> warm_sequence(const geometry::ConvexPolytope& hull, int half_length, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g;
   Eigen::Isometry3d X = pose_at_distance(hull, rng, 0.05);
@@ -97,17 +77,8 @@ inline std::vector<Eigen::Isometry3d> warm_sequence(const geometry::ConvexPolyto
   return out;
 }
 
-/// Proven interval [lower, upper] of the true distance from a result's witnesses and normal,
-/// checked without GJK: the witness gap (plus how far the points stray off their shapes) bounds it
-/// from above, the separation of the two shapes along the normal (closed-form cylinder support,
-/// full vertex scan of the hull) from below. Only for separated results.
-struct Certificate {
-  double lower;
-  double upper;
-};
-
-inline Certificate certify(const geometry::ConvexPolytope& hull, const Eigen::Isometry3d& X_WC,
-                           const geometry::DistanceResult& r) {
+Certificate certify(const geometry::ConvexPolytope& hull, const Eigen::Isometry3d& X_WC,
+                    const geometry::DistanceResult& r) {
   // Arm is A, hull (at the origin) is B.
   const Eigen::Vector3d p_CA = X_WC.inverse() * r.p_WA;
   const double off_arm =
@@ -125,4 +96,4 @@ inline Certificate certify(const geometry::ConvexPolytope& hull, const Eigen::Is
   return {hull_low - arm_reach, (r.p_WB - r.p_WA).norm() + off_arm + off_hull};
 }
 
-}  // namespace veer::bench
+}  // namespace veer::test
