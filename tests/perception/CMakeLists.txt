@@ -15,6 +15,7 @@ veer_add_test(perception_test
     voxel_hull_test.cpp
     voxel_octree_test.cpp
     obstacle_pipeline_test.cpp
+    voxel_obstacles_test.cpp
   # veer::io reads the real clouds (tests may use any layer).
   DEPS veer::perception veer::io veer_perception_test_support octomap)
 # The exact lattice hull is internal (src/perception/lattice_hull.hpp); tested directly.
@@ -22,4 +23,4 @@ target_include_directories(perception_test PRIVATE ${PROJECT_SOURCE_DIR}/src/per
 
 veer_add_test(perception_alloc_test
   SOURCES obstacle_pipeline_alloc_test.cpp
-  DEPS veer::perception veer_perception_test_support)
+  DEPS veer::perception veer_perception_test_support veer_allocation_counter)
