@@ -8,6 +8,7 @@
 #include <optional>
 #include <utility>
 
+#include "veer/assert.hpp"
 #include "veer/avoidance/joint_bounds.hpp"
 #include "veer/avoidance/obstacle_checker.hpp"
 #include "veer/avoidance/obstacle_motion.hpp"
@@ -117,6 +118,7 @@ struct Controller::Impl {
   // A failed re-plan is not retried until a new frame arrives or the arm is on another path.
   bool plan_failed{false};
   const planning::JointPath* failed_path{nullptr};
+  std::size_t faults_caught{0};  // times the step's last-resort catch fired
 };
 
 namespace {
@@ -352,11 +354,7 @@ bool Controller::Impl::evade(const ControllerInput& in, double distance, Decisio
 }
 
 std::optional<planning::PathPosition> Controller::Impl::arm_position(const ControllerInput& in) const {
-  try {
-    return std::isnan(in.path_s) ? in.path->closest_position(q) : in.path->position_at(in.path_s);
-  } catch (const InputError&) {
-    return std::nullopt;
-  }
+  return std::isnan(in.path_s) ? in.path->find_closest_position(q) : in.path->find_position_at(in.path_s);
 }
 
 void Controller::Impl::check_and_avoid(const ControllerInput& in, double distance, Decision& d) {
@@ -427,12 +425,11 @@ void Controller::Impl::replan(const ControllerInput& in, const collision::PathCh
   const planning::SafeStepFunction safe_step = [arc_per_metre_](const Eigen::VectorXd&, double metres) {
     return metres * arc_per_metre_;
   };
-  planning::LocalGoal goal;
-  try {
-    goal = planning::find_local_goal(path, to_planning(hit.collision), clearance, goal_options, safe_step);
-  } catch (const InputError&) {
-    goal.status = planning::LocalGoalStatus::kSampleLimit;
-  }
+  // The options come from the validated settings and the position from a check of this path: neither can make
+  // the search throw.
+  VEER_ASSERT(path.contains(to_planning(hit.collision)), "the path check reports positions on its path");
+  const planning::LocalGoal goal =
+      planning::find_local_goal(path, to_planning(hit.collision), clearance, goal_options, safe_step);
   d.times.local_goal_s = elapsed_since(t_goal);
   if (goal.status != planning::LocalGoalStatus::kFound && goal.status != planning::LocalGoalStatus::kGoal) {
     stop(d, Reason::kLocalGoalBlocked);
@@ -461,18 +458,16 @@ void Controller::Impl::replan(const ControllerInput& in, const collision::PathCh
   checker.set_max_checks(config.max_path_checks);
   planning::LocalPlanner planner(problem.region, planner_options(config));
   const planning::PlanResult plan = planner.plan(q, goal.q, checker, checker, config.seed);
-  bool spliced = false;
-  if (plan.status == planning::PlanStatus::kSolved && plan.path) {
-    try {
-      std::vector<Eigen::VectorXd> waypoints = plan.path->waypoints();
-      const planning::JointPath rest = path.sub_path(goal.position);
-      waypoints.insert(waypoints.end(), rest.waypoints().begin() + 1, rest.waypoints().end());
-      waypoints.front() = q;  // exactly the arm's configuration
-      issue(d, std::move(waypoints), Reason::kReplanned);
-      spliced = true;
-    } catch (const InputError&) {
-      spliced = false;
-    }
+  const bool spliced = plan.status == planning::PlanStatus::kSolved && plan.path;
+  if (spliced) {
+    // Finite waypoints of the chain's dimension (the planner samples within the region) and a local goal on the
+    // path: the splice cannot fail.
+    VEER_ASSERT(plan.path->dimension() == path.dimension() && path.contains(goal.position), "a splice that fits");
+    std::vector<Eigen::VectorXd> waypoints = plan.path->waypoints();
+    const planning::JointPath rest = path.sub_path(goal.position);
+    waypoints.insert(waypoints.end(), rest.waypoints().begin() + 1, rest.waypoints().end());
+    waypoints.front() = q;  // exactly the arm's configuration
+    issue(d, std::move(waypoints), Reason::kReplanned);
   }
   d.times.replan_s = elapsed_since(t_plan);
   if (!spliced) {
@@ -496,10 +491,15 @@ Controller& Controller::operator=(Controller&&) noexcept = default;
 
 Decision Controller::step(const ControllerInput& input) {
   try {
-    return impl_->step(input);
+    Decision d = impl_->step(input);
+    d.faults_caught = impl_->faults_caught;
+    return d;
   } catch (const std::exception&) {
-    // Nothing on the step's path is meant to throw; if something does, the arm stops.
+    // The last net: nothing on the step's path is meant to throw (its callees return statuses); if something
+    // does (e.g. out of memory), the arm stops and the count in the decision says it happened.
+    ++impl_->faults_caught;
     Decision d;
+    d.faults_caught = impl_->faults_caught;
     return stop(d, Reason::kInvalidState);
   }
 }

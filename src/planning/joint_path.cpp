@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -17,7 +18,7 @@ std::string describe(const PathPosition& p) {
 
 // Closest parameter in [0, 1] on segment a-b to q (0 for a zero-length segment).
 double closest_parameter(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& q) {
-  const Eigen::VectorXd ab = b - a;
+  const auto ab = b - a;  // an expression, evaluated in place (no allocation)
   const double len2 = ab.squaredNorm();
   if (len2 == 0.0) return 0.0;
   return std::clamp((q - a).dot(ab) / len2, 0.0, 1.0);
@@ -67,9 +68,13 @@ double JointPath::segment_length(int i) const {
   return cumulative_[i + 1] - cumulative_[i];
 }
 
-void JointPath::check(const PathPosition& p) const {
+bool JointPath::contains(const PathPosition& p) const {
   const int last = std::max(segment_count() - 1, 0);
-  if (p.segment < 0 || p.segment > last || !(p.t >= 0.0 && p.t <= 1.0)) {
+  return p.segment >= 0 && p.segment <= last && p.t >= 0.0 && p.t <= 1.0;
+}
+
+void JointPath::check(const PathPosition& p) const {
+  if (!contains(p)) {
     throw InputError("joint path: position " + describe(p) + " out of range (" + std::to_string(segment_count()) +
                      " segments, t in [0, 1])");
   }
@@ -86,13 +91,19 @@ Eigen::VectorXd JointPath::at(const PathPosition& p) const {
 Eigen::VectorXd JointPath::at(double s) const { return at(position_at(s)); }
 
 PathPosition JointPath::position_at(double s) const {
-  if (std::isnan(s)) throw InputError("joint path: arc length is NaN");
-  if (segment_count() == 0) return {0, 0.0};
+  const std::optional<PathPosition> p = find_position_at(s);
+  if (!p) throw InputError("joint path: arc length is NaN");
+  return *p;
+}
+
+std::optional<PathPosition> JointPath::find_position_at(double s) const {
+  if (std::isnan(s)) return std::nullopt;
+  if (segment_count() == 0) return PathPosition{0, 0.0};
   const int last = segment_count() - 1;
   if (s >= length()) {
     // The last segment of non-zero length ends at the goal; trailing zero-length segments follow.
     int k = last;
-    while (k > 0 && segment_length(k) == 0.0) --k;
+    while (k > 0 && cumulative_[k + 1] - cumulative_[k] == 0.0) --k;
     return length() == 0.0 ? PathPosition{last, 1.0} : PathPosition{k, 1.0};
   }
   s = std::max(s, 0.0);
@@ -100,7 +111,7 @@ PathPosition JointPath::position_at(double s) const {
   const auto it = std::upper_bound(cumulative_.begin() + 1, cumulative_.end(), s);
   const int k = static_cast<int>(it - cumulative_.begin()) - 1;
   const double t = (s - cumulative_[k]) / (cumulative_[k + 1] - cumulative_[k]);
-  return {k, std::clamp(t, 0.0, 1.0)};
+  return PathPosition{k, std::clamp(t, 0.0, 1.0)};
 }
 
 double JointPath::arc_length(const PathPosition& p) const {
@@ -116,12 +127,22 @@ PathPosition JointPath::closest_position(const Eigen::VectorXd& q) const {
                      std::to_string(dimension()));
   }
   if (!q.allFinite()) throw InputError("joint path: configuration is not finite");
-  if (segment_count() == 0) return {0, 0.0};
+  return *find_closest_position(q);
+}
+
+std::optional<PathPosition> JointPath::find_closest_position(const Eigen::VectorXd& q) const {
+  if (q.size() != dimension() || !q.allFinite()) return std::nullopt;
+  if (segment_count() == 0) return PathPosition{0, 0.0};
   PathPosition best{0, 0.0};
   double best_d2 = std::numeric_limits<double>::infinity();
   for (int k = 0; k < segment_count(); ++k) {
-    const double t = closest_parameter(waypoints_[k], waypoints_[k + 1], q);
-    const double d2 = (at(PathPosition{k, t}) - q).squaredNorm();
+    const Eigen::VectorXd& a = waypoints_[k];
+    const Eigen::VectorXd& b = waypoints_[k + 1];
+    const double t = closest_parameter(a, b, q);
+    // The distance to at({k, t}), evaluated in place (the same arithmetic, no temporary vector).
+    const double d2 = t == 0.0   ? (a - q).squaredNorm()
+                      : t == 1.0 ? (b - q).squaredNorm()
+                                 : (a + t * (b - a) - q).squaredNorm();
     if (d2 < best_d2) {
       best_d2 = d2;
       best = {k, t};

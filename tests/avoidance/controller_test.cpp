@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "collision_test_support.hpp"
 #include "veer/avoidance/static_obstacles.hpp"
@@ -387,6 +388,39 @@ TEST(Controller, InvalidRobotStateStops) {
   Step no_path(f.path, 0.0, &empty);
   no_path.input.path = nullptr;
   EXPECT_EQ(c.step(no_path.input).reason, Reason::kInvalidState);
+}
+
+TEST(Controller, HealthyStepsReportThatTheLastResortCatchNeverFired) {
+  Fixture f;
+  perception::ObstacleSet empty;
+  empty.status = perception::FrameStatus::kOk;
+  Controller c(f.robot, {}, test_config());
+  for (double s : {0.0, 0.3, 0.6}) EXPECT_EQ(step_at(c, f.path, s, &empty).faults_caught, 0u);
+}
+
+TEST(Controller, AThrowingCalleeStopsTheArmAndIsCountedInEveryLaterDecision) {
+  Fixture f;
+  perception::ObstacleSet empty;
+  empty.status = perception::FrameStatus::kOk;
+  // The clock is the one callee a test can make throw: once, at the first call of the second step.
+  int calls = 0;
+  const StepClock clock = [&calls]() -> double {
+    ++calls;
+    if (calls == 2) throw std::runtime_error("clock failure");
+    return 0.0;
+  };
+  Controller c(f.robot, {}, test_config(), clock);
+  const Decision first = step_at(c, f.path, 0.0, &empty);
+  EXPECT_EQ(first.faults_caught, 0u);
+  EXPECT_EQ(first.action, Action::kFollow);
+  calls = 1;
+  const Decision failed = step_at(c, f.path, 0.0, &empty);
+  EXPECT_EQ(failed.action, Action::kStop);
+  EXPECT_EQ(failed.reason, Reason::kInvalidState);
+  EXPECT_EQ(failed.faults_caught, 1u);
+  const Decision after = step_at(c, f.path, 0.0, &empty);
+  EXPECT_EQ(after.action, Action::kFollow);
+  EXPECT_EQ(after.faults_caught, 1u);
 }
 
 TEST(Controller, RefusesInvalidSettings) {

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 
 #include "veer/error.hpp"
@@ -91,6 +92,37 @@ TEST(JointPath, ClosestPositionMatchesDenseSampling) {
     ASSERT_LE(d, brute + 1e-12) << "seed " << kSeed;
     ASSERT_GE(d, brute - 1e-3) << "seed " << kSeed;
   }
+}
+
+TEST(JointPath, StatusQueriesAnswerLikeTheThrowingOnesAndReportBadInputAsNone) {
+  std::mt19937 rng(kSeed);
+  const JointPath p = random_path(rng, 3, 6);
+  std::uniform_real_distribution<double> u(-2.5, 2.5);
+  for (int i = 0; i < 50; ++i) {
+    const Eigen::VectorXd q = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const std::optional<PathPosition> found = p.find_closest_position(q);
+    ASSERT_TRUE(found.has_value());
+    const PathPosition thrown = p.closest_position(q);
+    EXPECT_EQ(found->segment, thrown.segment);
+    EXPECT_EQ(found->t, thrown.t);
+    const double s = u(rng) + 2.5;
+    const std::optional<PathPosition> at_s = p.find_position_at(s);
+    ASSERT_TRUE(at_s.has_value());
+    EXPECT_EQ(at_s->segment, p.position_at(s).segment);
+    EXPECT_EQ(at_s->t, p.position_at(s).t);
+    EXPECT_TRUE(p.contains(*at_s));
+  }
+  EXPECT_FALSE(p.find_position_at(std::nan("")).has_value());
+  EXPECT_FALSE(p.find_closest_position(Eigen::Vector2d(0.0, 0.0)).has_value());
+  EXPECT_FALSE(p.find_closest_position(Eigen::Vector3d(0.0, std::nan(""), 0.0)).has_value());
+  EXPECT_FALSE(p.contains(PathPosition{-1, 0.0}));
+  EXPECT_FALSE(p.contains(PathPosition{p.segment_count(), 0.0}));
+  EXPECT_FALSE(p.contains(PathPosition{0, 1.5}));
+  EXPECT_FALSE(p.contains(PathPosition{0, std::nan("")}));
+  EXPECT_TRUE(p.contains(PathPosition{p.segment_count() - 1, 1.0}));
+  const JointPath single({Eigen::Vector3d(1.0, 2.0, 3.0)});
+  EXPECT_TRUE(single.contains(PathPosition{0, 0.0}));
+  EXPECT_FALSE(single.contains(PathPosition{1, 0.0}));
 }
 
 TEST(JointPath, SubPathStartsAtPositionAndKeepsTheRest) {

@@ -11,6 +11,7 @@ veer_add_test(robot_test
     baxter_test.cpp
     collision_override_test.cpp
     motion_bound_test.cpp
+    assert_test.cpp
   DEPS veer::robot urdfdom::urdfdom_model)
 
 # Its own program: it replaces the global operator new to count allocations on the hot paths.

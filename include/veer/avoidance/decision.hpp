@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <optional>
 
 #include "veer/planning/joint_path.hpp"
@@ -97,6 +98,10 @@ struct Decision {
   bool replan_attempted{false};                 ///< a local re-plan ran this step
   std::optional<ReplanProblem> replan;          ///< when replan_attempted: what it had to solve
   StageTimes times;                             ///< per-stage compute times
+  /// Times the step's last-resort catch has fired since the controller was made, this step included: a step
+  /// whose callees threw (they are meant to return statuses) answers a stop with Reason::kInvalidState. 0 in a
+  /// healthy run.
+  std::size_t faults_caught{0};
 };
 
 }  // namespace veer::avoidance

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 namespace veer::planning {
@@ -62,6 +63,14 @@ class JointPath {
   /// e.g. to find "the index and parameter where the arm is now". Throws veer::InputError on a
   /// dimension mismatch or a non-finite `q`.
   [[nodiscard]] PathPosition closest_position(const Eigen::VectorXd& q) const;
+
+  // The same queries for per-frame code: a status (an empty optional) instead of an exception.
+  /// True when `position` lies on the path (segment in range, t in [0, 1]). Never throws.
+  [[nodiscard]] bool contains(const PathPosition& position) const;
+  /// position_at(s), or none when `s` is NaN. Never throws, never allocates.
+  [[nodiscard]] std::optional<PathPosition> find_position_at(double s) const;
+  /// closest_position(q), or none on a dimension mismatch or a non-finite `q`. Never throws, never allocates.
+  [[nodiscard]] std::optional<PathPosition> find_closest_position(const Eigen::VectorXd& q) const;
 
   /// The rest of the path from `from` to the end; its first waypoint is at(from).
   [[nodiscard]] JointPath sub_path(const PathPosition& from) const;
