@@ -15,6 +15,7 @@
 #include <variant>
 
 #include "link_support.hpp"
+#include "veer/assert.hpp"
 
 namespace veer::collision {
 
@@ -66,15 +67,19 @@ const char* to_string(MonitorStatus status) {
 
 DistanceMonitor::DistanceMonitor(const robot::KinematicChain& chain, const robot::CollisionModel& model,
                                  MonitorOptions options)
-    : chain_(chain), model_(model), options_(options), link_count_(chain.link_count()) {
-  model_.validate(chain_, "distance monitor");
-  shape_count_ = static_cast<int>(model_.shapes.size());
-  for (const auto& s : model_.shapes) {
+    : DistanceMonitor(robot::RobotDescription::make(chain, model, "distance monitor"), options) {}
+
+DistanceMonitor::DistanceMonitor(robot::RobotDescriptionPtr robot, MonitorOptions options)
+    : robot_(std::move(robot)), options_(options) {
+  VEER_DEMAND(robot_ != nullptr, "a distance monitor needs a robot description");
+  link_count_ = robot_->chain().link_count();
+  shape_count_ = static_cast<int>(robot_->collision().shapes.size());
+  for (const auto& s : robot_->collision().shapes) {
     shape_radius_.push_back(robot::bounding_radius(s.shape) + s.padding);
     const auto [half_length, radius] = std::visit(CapsuleOf{s.padding}, s.shape);
     shape_segment_.push_back({half_length, radius});
   }
-  poses_.resize(chain_);
+  poses_.resize(robot_->chain());
   X_WS_.assign(shape_count_, Eigen::Isometry3d::Identity());
   link_distance_.assign(link_count_, kInf);
   result_.link_distance = link_distance_;
@@ -140,7 +145,7 @@ void DistanceMonitor::fail(MonitorStatus status) {
 }
 
 const MonitorResult& DistanceMonitor::measure(std::span<const double> q, const MeasureRequest& request) {
-  if (robot::forward_kinematics(chain_, q, poses_) != robot::KinematicsStatus::kOk) {
+  if (robot::forward_kinematics(robot_->chain(), q, poses_) != robot::KinematicsStatus::kOk) {
     fail(MonitorStatus::kInvalidInput);
     return result_;
   }
@@ -153,7 +158,7 @@ const MonitorResult& DistanceMonitor::measure(const robot::LinkPoses& poses, con
     return result_;
   }
   if (static_cast<int>(poses.X_WL.size()) != link_count_ ||
-      robot::shape_poses(model_, poses, X_WS_) != robot::KinematicsStatus::kOk) {
+      robot::shape_poses(robot_->collision(), poses, X_WS_) != robot::KinematicsStatus::kOk) {
     fail(MonitorStatus::kInvalidInput);
     return result_;
   }
@@ -230,7 +235,7 @@ const MonitorResult& DistanceMonitor::measure(const robot::LinkPoses& poses, con
   for (const auto& entry : order_) {
     const int s = entry.shape;
     const int o = entry.obstacle;
-    const int link = model_.shapes[s].link;
+    const int link = robot_->collision().shapes[s].link;
     double& link_best = link_distance_[link];
     const double to_beat = request.per_link ? link_best : r.distance;
     // Sorted: in the overall mode no later pair can beat the best either.
@@ -249,8 +254,8 @@ const MonitorResult& DistanceMonitor::measure(const robot::LinkPoses& poses, con
       gjk.cutoff = cutoff;
       Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
       X_WB.translation() = shift_of(o);
-      d = detail::link_hull_distance(model_.shapes[s], X_WS_[s], set_->obstacles[o].hull_W, hull_margin, X_WB, gjk,
-                                     caches_[static_cast<std::size_t>(s) * cache_stride_ + o]);
+      d = detail::link_hull_distance(robot_->collision().shapes[s], X_WS_[s], set_->obstacles[o].hull_W, hull_margin,
+                                     X_WB, gjk, caches_[static_cast<std::size_t>(s) * cache_stride_ + o]);
       ran = true;
       ++r.narrow_phase;
       r.gjk_iterations += d.iterations + d.penetration_iterations;

@@ -21,6 +21,7 @@
 #include <variant>
 #include <vector>
 
+#include "veer/assert.hpp"
 #include "veer/error.hpp"
 
 namespace veer::collision {
@@ -60,9 +61,9 @@ bool grows_exactly(const geometry::Shape& shape) {
 }  // namespace
 
 struct OctreeChecker::Impl {
-  robot::CollisionModel model;
-  std::vector<GeometryPtr> exact;      // unpadded shapes
-  std::vector<GeometryPtr> enclosure;  // padded + grown enclosures for `enclosure_inflation`
+  std::shared_ptr<const robot::CollisionModel> model;  // shared with the robot description when given one
+  std::vector<GeometryPtr> exact;                      // unpadded shapes
+  std::vector<GeometryPtr> enclosure;                  // padded + grown enclosures for `enclosure_inflation`
   double enclosure_inflation{-1.0};
   std::shared_ptr<const octomap::OcTree> tree;
   std::shared_ptr<fcl::OcTreed> fcl_tree;
@@ -71,7 +72,7 @@ struct OctreeChecker::Impl {
   void make_enclosures(double inflation) {
     if (inflation == enclosure_inflation) return;
     enclosure.clear();
-    for (const auto& s : model.shapes)
+    for (const auto& s : model->shapes)
       enclosure.push_back(to_fcl(robot::padded_enclosure(s.shape, s.padding + inflation)));
     enclosure_inflation = inflation;
   }
@@ -92,8 +93,15 @@ struct OctreeChecker::Impl {
 };
 
 OctreeChecker::OctreeChecker(const robot::CollisionModel& model) : impl_(std::make_unique<Impl>()) {
-  impl_->model = model;
+  impl_->model = std::make_shared<const robot::CollisionModel>(model);
   for (const auto& s : model.shapes) impl_->exact.push_back(to_fcl(s.shape));
+}
+
+OctreeChecker::OctreeChecker(robot::RobotDescriptionPtr robot) : impl_(std::make_unique<Impl>()) {
+  VEER_DEMAND(robot != nullptr, "an octree checker needs a robot description");
+  // Aliasing pointer: the collision model stays owned by (and alive with) the description.
+  impl_->model = std::shared_ptr<const robot::CollisionModel>(robot, &robot->collision());
+  for (const auto& s : impl_->model->shapes) impl_->exact.push_back(to_fcl(s.shape));
 }
 
 OctreeChecker::~OctreeChecker() = default;
@@ -127,7 +135,7 @@ OctreeHit OctreeChecker::collide(std::span<const Eigen::Isometry3d> X_WS, double
     fcl::CollisionResultd result;
     ++hit.fcl_calls;
     if (fcl::collide(impl_->fcl_tree.get(), X_WT, impl_->enclosure[s].get(), X_WS[s], request, result) == 0) continue;
-    const auto& link = impl_->model.shapes[s];
+    const auto& link = impl_->model->shapes[s];
     const double grow = link.padding + inflation;
     if (grow > 0.0 && !grows_exactly(link.shape)) {
       // The enclosure's corners reach beyond the rounded grown shape: confirm with the exact distance.
@@ -145,7 +153,7 @@ double OctreeChecker::distance(int shape, const Eigen::Isometry3d& X_WS, const E
   if (!impl_->has_voxels) return std::numeric_limits<double>::infinity();
   if (shape < 0 || shape >= static_cast<int>(impl_->exact.size())) return -std::numeric_limits<double>::infinity();
   // FCL reports contact as a distance <= 0 (not a depth): the padded shape then touches too.
-  return impl_->exact_distance(shape, X_WS, shift_W) - impl_->model.shapes[shape].padding;
+  return impl_->exact_distance(shape, X_WS, shift_W) - impl_->model->shapes[shape].padding;
 }
 
 }  // namespace veer::collision

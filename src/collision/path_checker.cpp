@@ -13,6 +13,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <utility>
+
+#include "veer/assert.hpp"
 
 namespace veer::collision {
 
@@ -68,19 +71,21 @@ struct PathChecker::Query {
 };
 
 PathChecker::PathChecker(const robot::KinematicChain& chain, const robot::CollisionModel& model)
-    : chain_(chain),
-      model_(model),
-      bound_(chain, model),
-      monitor_(chain, model),
-      octree_(model),
-      dof_(chain.dof()),
-      poses_(chain),
-      q_(Eigen::VectorXd::Zero(chain.dof())),
-      dir_(Eigen::VectorXd::Zero(chain.dof())),
-      probe_(Eigen::VectorXd::Zero(chain.dof())),
-      cutoff_(chain.link_count(), kInf),
-      clearance_(chain.link_count(), kInf),
-      step_clearance_(chain.link_count(), kInf) {
+    : PathChecker(robot::RobotDescription::make(chain, model, "path checker")) {}
+
+PathChecker::PathChecker(robot::RobotDescriptionPtr robot)
+    : robot_((VEER_DEMAND(robot != nullptr, "a path checker needs a robot description"), std::move(robot))),
+      bound_(&robot_->motion_bound()),
+      monitor_(robot_),
+      octree_(robot_),
+      dof_(robot_->dof()),
+      poses_(robot_->chain()),
+      q_(Eigen::VectorXd::Zero(dof_)),
+      dir_(Eigen::VectorXd::Zero(dof_)),
+      probe_(Eigen::VectorXd::Zero(dof_)),
+      cutoff_(robot_->chain().link_count(), kInf),
+      clearance_(robot_->chain().link_count(), kInf),
+      step_clearance_(robot_->chain().link_count(), kInf) {
   result_.profile.reserve(1024);
 }
 
@@ -127,7 +132,7 @@ bool PathChecker::check_sample(const Query& query, const PathPosition& position,
                                const Eigen::VectorXd& segment_end) {
   ++result_.checks;
   const PathCheckOptions& o = query.options;
-  robot::forward_kinematics(chain_, std::span<const double>(q_.data(), dof_), poses_);
+  robot::forward_kinematics(robot_->chain(), std::span<const double>(q_.data(), dof_), poses_);
 
   // Where the obstacles are when the arm gets here, and how much they are grown.
   double margin = o.required_clearance_m;
@@ -154,10 +159,10 @@ bool PathChecker::check_sample(const Query& query, const PathPosition& position,
                              ? query.obstacle_speed * (query.time_aware->arrival_time({position.segment, 1.0}) -
                                                        query.time_aware->arrival_time(position))
                              : 0.0;
-    for (int k = 0; k < chain_.link_count(); ++k) {
+    for (int k = 0; k < robot_->chain().link_count(); ++k) {
       // The uniform bound (cheap, >= the bound at q) keeps the cutoff on the safe side.
-      cutoff_[k] = bound_.link_bound(k, std::span<const double>(q_.data(), dof_),
-                                     std::span<const double>(segment_end.data(), dof_)) +
+      cutoff_[k] = bound_->link_bound(k, std::span<const double>(q_.data(), dof_),
+                                      std::span<const double>(segment_end.data(), dof_)) +
                    std::max(0.0, ahead) + 2.0 * o.epsilon_m;
     }
     request.link_cutoff_m = cutoff_;
@@ -187,19 +192,20 @@ bool PathChecker::check_sample(const Query& query, const PathPosition& position,
     const std::span<const Eigen::Isometry3d> X_WS = monitor_.shape_poses();
     const OctreeHit hit = octree_.collide(X_WS, margin, common_shift);
     if (hit.hit) {
-      declare(PathStatus::kCollision, CollisionSource::kOctree, position, s, model_.shapes[hit.shape].link, r.obstacle);
+      declare(PathStatus::kCollision, CollisionSource::kOctree, position, s, robot_->collision().shapes[hit.shape].link,
+              r.obstacle);
       result_.min_clearance_m = std::min(result_.min_clearance_m, std::min(c, 0.0));
       return false;
     }
     // The voxels are clear of the grown link shapes (the hull is larger than the voxels here): the
     // distance to the voxels is the clearance of the links whose hull clearance was in contact.
     c = kInf;
-    for (int k = 0; k < chain_.link_count(); ++k) {
+    for (int k = 0; k < robot_->chain().link_count(); ++k) {
       if (!query.adaptive) break;
       if (clearance_[k] > o.epsilon_m) continue;
       double voxel = kInf;
-      for (std::size_t sh = 0; sh < model_.shapes.size(); ++sh) {
-        if (model_.shapes[sh].link != k) continue;
+      for (std::size_t sh = 0; sh < robot_->collision().shapes.size(); ++sh) {
+        if (robot_->collision().shapes[sh].link != k) continue;
         voxel = std::min(voxel, octree_.distance(static_cast<int>(sh), X_WS[sh], common_shift) - margin);
       }
       clearance_[k] = voxel;
@@ -220,7 +226,7 @@ double PathChecker::adaptive_step(const Query& query, const PathPosition& positi
     for (std::size_t k = 0; k < clearance_.size(); ++k) {
       step_clearance_[k] = std::min(kMaxClearance, clearance_[k] - eps - obstacle_travel);
     }
-    return bound_.max_step(poses_, q, dir, step_clearance_);
+    return bound_->max_step(poses_, q, dir, step_clearance_);
   };
   double h = step_for(0.0);
   if (query.time_aware == nullptr || query.obstacle_speed == 0.0) return h;

@@ -12,6 +12,6 @@ veer_add_layer(planning
     motion_checker.cpp
     local_planner.cpp
     local_goal.cpp
-  PUBLIC_DEPS veer::geometry
+  PUBLIC_DEPS veer::collision veer::geometry
   PRIVATE_DEPS ${VEER_OMPL_LIBRARY})
 target_include_directories(veer_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -12,5 +12,6 @@ veer_add_layer(robot
     baxter.cpp
     collision_override.cpp
     motion_bound.cpp
+    robot_description.cpp
   PUBLIC_DEPS veer::geometry
   PRIVATE_DEPS urdfdom::urdfdom_model yaml-cpp)

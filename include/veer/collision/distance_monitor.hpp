@@ -10,6 +10,7 @@
 #include "veer/robot/collision_model.hpp"
 #include "veer/robot/forward_kinematics.hpp"
 #include "veer/robot/kinematic_chain.hpp"
+#include "veer/robot/robot_description.hpp"
 
 namespace veer::collision {
 
@@ -78,12 +79,16 @@ struct MonitorResult {
 /// Stage 1 of the method: the closest distance between the arm's padded link shapes and the
 /// obstacle hulls, every control frame. Keeps a GJK warm-start cache per (link shape, obstacle)
 /// pair across calls, and a broad phase (link bounding spheres against hull bounding boxes) that
-/// orders the pairs and skips those that cannot be closest. The robot description is copied at
-/// construction; after warm-up (the largest obstacle count seen) set_obstacles() and measure()
-/// never allocate. Not thread-safe: one monitor per thread.
+/// orders the pairs and skips those that cannot be closest. The robot description is shared (never
+/// copied); the monitor holds only its workspace. After warm-up (the largest obstacle count seen)
+/// set_obstacles() and measure() never allocate. Not thread-safe: one monitor per thread (and one
+/// per obstacle set it is used with, so that its warm-start caches stay warm).
 class DistanceMonitor {
  public:
-  /// Throws veer::InputError when `model` does not fit `chain` (see CollisionModel::validate).
+  /// Measures the robot `robot` (shared, not null).
+  explicit DistanceMonitor(robot::RobotDescriptionPtr robot, MonitorOptions options = {});
+  /// Makes its own description of `chain` and `model`. Throws veer::InputError when `model` does not fit
+  /// `chain` (see CollisionModel::validate).
   DistanceMonitor(const robot::KinematicChain& chain, const robot::CollisionModel& model, MonitorOptions options = {});
 
   /// Uses `set` (referenced, must outlive its use; call again after each new perception frame).
@@ -103,7 +108,9 @@ class DistanceMonitor {
   /// World poses of the link shapes at the last query (one per CollisionModel shape).
   [[nodiscard]] std::span<const Eigen::Isometry3d> shape_poses() const { return X_WS_; }
   /// The robot's link shapes, as given.
-  [[nodiscard]] const robot::CollisionModel& model() const { return model_; }
+  [[nodiscard]] const robot::CollisionModel& model() const { return robot_->collision(); }
+  /// The robot description, shared.
+  [[nodiscard]] const robot::RobotDescriptionPtr& robot() const { return robot_; }
   /// Number of chain links.
   [[nodiscard]] int link_count() const { return link_count_; }
   /// Drops every warm-start cache (the next queries start cold; results are the same within tolerance).
@@ -128,8 +135,7 @@ class DistanceMonitor {
   };
   void fail(MonitorStatus status);
 
-  robot::KinematicChain chain_;
-  robot::CollisionModel model_;
+  robot::RobotDescriptionPtr robot_;
   MonitorOptions options_;
   int link_count_{0};
   int shape_count_{0};

@@ -5,6 +5,7 @@
 #include <span>
 
 #include "veer/robot/collision_model.hpp"
+#include "veer/robot/robot_description.hpp"
 
 namespace octomap {
 class OcTree;
@@ -26,7 +27,9 @@ struct OctreeHit {
 /// this is not an allocation-free path: it runs near contact only. Not thread-safe.
 class OctreeChecker {
  public:
-  /// Converts the shapes of `model` (copied) to FCL shapes.
+  /// Converts the link shapes of `robot` (shared, not null) to FCL shapes.
+  explicit OctreeChecker(robot::RobotDescriptionPtr robot);
+  /// The same for `model` alone (copied).
   explicit OctreeChecker(const robot::CollisionModel& model);
   ~OctreeChecker();
   OctreeChecker(OctreeChecker&&) noexcept;

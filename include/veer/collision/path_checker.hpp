@@ -8,19 +8,14 @@
 
 #include "veer/collision/distance_monitor.hpp"
 #include "veer/collision/octree_checker.hpp"
+#include "veer/collision/path_position.hpp"
 #include "veer/perception/obstacle_set.hpp"
 #include "veer/robot/collision_model.hpp"
 #include "veer/robot/kinematic_chain.hpp"
 #include "veer/robot/motion_bound.hpp"
+#include "veer/robot/robot_description.hpp"
 
 namespace veer::collision {
-
-/// A place on a piecewise-linear joint path given as waypoints: segment `segment` (from waypoint
-/// `segment` to `segment + 1`) at parameter `t` in [0, 1]. A one-waypoint path has only {0, 0}.
-struct PathPosition {
-  int segment{0};  ///< 0 .. waypoints - 2 (0 for a single waypoint)
-  double t{0.0};   ///< along the segment, [0, 1]
-};
 
 /// Arrival time (s) of the arm at a path position, from the path's time parameterisation; must be
 /// non-decreasing along the path (the path is followed forwards).
@@ -111,11 +106,14 @@ struct PathCheckResult {
 /// sample is the farthest along the path for which the robot layer's motion bound of every link
 /// stays within c_k - epsilon (robot::MotionBound::max_step), so no link can reach an obstacle
 /// between two samples; steps grow in free space and shrink near obstacles. See docs/collision.md.
-/// The robot description is copied at construction; a check allocates only to grow the profile and
-/// inside FCL (octree queries near contact). Not thread-safe: one checker per thread.
+/// The robot description (with its motion bound) is shared, never copied; the checker holds only its
+/// workspace. A check allocates only to grow the profile and inside FCL (octree queries near
+/// contact). Not thread-safe: one checker per thread.
 class PathChecker {
  public:
-  /// Throws veer::InputError when `model` does not fit `chain`.
+  /// Checks paths of the robot `robot` (shared, not null).
+  explicit PathChecker(robot::RobotDescriptionPtr robot);
+  /// Makes its own description. Throws veer::InputError when `model` does not fit `chain`.
   PathChecker(const robot::KinematicChain& chain, const robot::CollisionModel& model);
 
   /// Checks the path `waypoints` (each chain.dof() joint values) from `start` to its last waypoint
@@ -129,7 +127,9 @@ class PathChecker {
   /// The distance monitor used for the hull checks (its caches persist across checks).
   [[nodiscard]] DistanceMonitor& monitor() { return monitor_; }
   /// The motion bound used for the steps.
-  [[nodiscard]] const robot::MotionBound& motion_bound() const { return bound_; }
+  [[nodiscard]] const robot::MotionBound& motion_bound() const { return robot_->motion_bound(); }
+  /// The robot description, shared.
+  [[nodiscard]] const robot::RobotDescriptionPtr& robot() const { return robot_; }
 
  private:
   struct Query;  // the settings of the running check
@@ -144,9 +144,8 @@ class PathChecker {
   void declare(PathStatus status, CollisionSource source, const PathPosition& position, double s, int link,
                int obstacle);
 
-  robot::KinematicChain chain_;
-  robot::CollisionModel model_;
-  robot::MotionBound bound_;
+  robot::RobotDescriptionPtr robot_;
+  const robot::MotionBound* bound_;  // robot_'s
   DistanceMonitor monitor_;
   OctreeChecker octree_;
   int dof_{0};

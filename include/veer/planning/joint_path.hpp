@@ -4,15 +4,12 @@
 #include <optional>
 #include <vector>
 
+#include "veer/collision/path_position.hpp"
+
 namespace veer::planning {
 
-/// A place on a JointPath addressed the way the path checker and the local goal use it: segment
-/// `segment` (from waypoint `segment` to waypoint `segment + 1`) at parameter `t` in [0, 1]
-/// (0 = its first waypoint, 1 = its last). A path of one waypoint has the single position {0, 0}.
-struct PathPosition {
-  int segment{0};  ///< segment index, 0 .. segment_count() - 1 (0 when the path has one waypoint)
-  double t{0.0};   ///< parameter along the segment, [0, 1]
-};
+/// A place on a JointPath: the path checker's position type (one type for both layers).
+using PathPosition = collision::PathPosition;
 
 /// A piecewise-linear path in joint space: waypoints of one dimension, followed by straight
 /// segments. Arc length s is the Euclidean length in joint space (rad for revolute joints),
