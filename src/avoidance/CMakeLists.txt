@@ -7,7 +7,11 @@ veer_add_layer(avoidance
     static_obstacles.cpp
     obstacle_checker.cpp
     obstacle_motion.cpp
+    decision.cpp
     controller.cpp
+    path_ahead.cpp
+    rejoin.cpp
+    evasion.cpp
     global_path.cpp
   PUBLIC_DEPS veer::collision veer::planning veer::perception veer::robot veer::geometry
   PRIVATE_DEPS yaml-cpp)

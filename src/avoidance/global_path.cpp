@@ -23,9 +23,11 @@ planning::PlanResult plan_global_path(const robot::RobotModel& robot,
   perception::ObstacleSet nothing;
   nothing.status = perception::FrameStatus::kOk;
   ObstacleChecker checker(chain, robot.collision, static_obstacle_set(static_scene));
-  checker.set_obstacles(&nothing);
-  checker.set_requirements(0.0, 0.0, clearance_m);
-  return planning::plan_global(bounds, start, goal, checker, checker, options, seed);
+  CheckRequest request;
+  request.obstacles = &nothing;
+  request.static_clearance_m = clearance_m;
+  const ObstacleQuery query = checker.query(request);
+  return planning::plan_global(bounds, start, goal, query, query, options, seed);
 }
 
 }  // namespace veer::avoidance

@@ -403,18 +403,21 @@ TEST(Controller, AThrowingCalleeStopsTheArmAndIsCountedInEveryLaterDecision) {
   perception::ObstacleSet empty;
   empty.status = perception::FrameStatus::kOk;
   // The clock is the one callee a test can make throw: once, at the first call of the second step.
-  int calls = 0;
-  const StepClock clock = [&calls]() -> double {
-    ++calls;
-    if (calls == 2) throw std::runtime_error("clock failure");
+  bool fail_next = false;
+  const StepClock clock = [&fail_next]() -> double {
+    if (fail_next) {
+      fail_next = false;
+      throw std::runtime_error("clock failure");
+    }
     return 0.0;
   };
   Controller c(f.robot, {}, test_config(), clock);
   const Decision first = step_at(c, f.path, 0.0, &empty);
   EXPECT_EQ(first.faults_caught, 0u);
   EXPECT_EQ(first.action, Action::kFollow);
-  calls = 1;
+  fail_next = true;
   const Decision failed = step_at(c, f.path, 0.0, &empty);
+  EXPECT_FALSE(fail_next);
   EXPECT_EQ(failed.action, Action::kStop);
   EXPECT_EQ(failed.reason, Reason::kInvalidState);
   EXPECT_EQ(failed.faults_caught, 1u);

@@ -46,10 +46,9 @@ struct Fixture {
 
 TEST(ObstacleChecker, ClearancesMatchBruteForce) {
   Fixture f;
-  ObstacleChecker checker(f.robot.chain, f.robot.collision, static_obstacle_set(std::span(&f.floor, 1)));
-  checker.set_obstacles(&f.set);
+  ObstacleChecker owner(f.robot.chain, f.robot.collision, static_obstacle_set(std::span(&f.floor, 1)));
   const double margin = 0.02;
-  checker.set_requirements(0.05, margin, 0.01);
+  const ObstacleQuery checker = owner.query({&f.set, 0.05, margin, 0.01});
   const std::uint32_t seed = 11;
   std::mt19937 rng(seed);
   for (int i = 0; i < 60; ++i) {
@@ -69,10 +68,9 @@ TEST(ObstacleChecker, ClearancesMatchBruteForce) {
 
 TEST(ObstacleChecker, MotionsAgreeWithDenseGroundTruth) {
   Fixture f;
-  ObstacleChecker checker(f.robot.chain, f.robot.collision, static_obstacle_set(std::span(&f.floor, 1)));
-  checker.set_obstacles(&f.set);
+  ObstacleChecker owner(f.robot.chain, f.robot.collision, static_obstacle_set(std::span(&f.floor, 1)));
   const double required = 0.03;
-  checker.set_requirements(required, 0.0, 0.0);
+  const ObstacleQuery checker = owner.query({&f.set, required, 0.0, 0.0});
   const std::uint32_t seed = 17;
   std::mt19937 rng(seed);
   int valid = 0;
@@ -114,17 +112,18 @@ TEST(ObstacleChecker, MotionsAgreeWithDenseGroundTruth) {
 
 TEST(ObstacleChecker, WithoutObstacleDataNothingIsValid) {
   Fixture f;
-  ObstacleChecker checker(f.robot.chain, f.robot.collision, perception::ObstacleSet{});
+  ObstacleChecker owner(f.robot.chain, f.robot.collision, perception::ObstacleSet{});
+  const ObstacleQuery checker = owner.query(CheckRequest{});
   const VectorXd q = VectorXd::Zero(7);
   EXPECT_FALSE(checker.is_valid(q));
   EXPECT_EQ(checker.clearance(q), -std::numeric_limits<double>::infinity());
   EXPECT_FALSE(checker.is_motion_valid(q, q));
   EXPECT_EQ(checker.valid_fraction(q, q), 0.0);
-  checker.set_obstacles(&f.set);
+  const ObstacleQuery with_set = owner.query({&f.set});
   VectorXd out = q;
   out[1] = 10.0;  // beyond the joint limit
-  EXPECT_FALSE(checker.is_valid(out));
-  EXPECT_FALSE(checker.is_valid(VectorXd::Zero(6)));
+  EXPECT_FALSE(with_set.is_valid(out));
+  EXPECT_FALSE(with_set.is_valid(VectorXd::Zero(6)));
 }
 
 }  // namespace

@@ -43,8 +43,12 @@ using StepClock = std::function<double()>;
 /// that the arm rejoins its path at the local goal. Everything else fails safe (see Reason): missing, unusable
 /// or stale data, no way around, an overrun. The rules, thresholds and their defaults are in docs/avoidance.md.
 ///
-/// Pure step function: no threads, no I/O, time comes in with the input; decisions depend on the clock only
-/// through the deadline (a deadline of 0 makes them depend on the inputs and the seed alone). Not thread-safe.
+/// A deterministic state machine: each step's decision is a function of its input and of the memory earlier steps
+/// left (the frame being measured, the obstacles' tracked velocities, the protective-stop latch, the step aside under
+/// way, the last issued path, a failed re-plan; see src/avoidance/controller_state.hpp). No threads, no I/O, time
+/// comes in with the input; decisions depend on the clock only through the deadline (a deadline of 0 makes them
+/// depend on the inputs and the seed alone). One robot description is shared by all its collision queries. Not
+/// thread-safe.
 class Controller {
  public:
   /// Takes the robot (its collision model's padding is the arm's safety margin), the known static scene (what

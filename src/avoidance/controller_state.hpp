@@ -1,0 +1,106 @@
+// The controller's parts, shared by its stage files: what it is made of (ControllerContext) and what it
+// remembers between steps (ControllerMemory), plus the stage functions each step runs.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "veer/avoidance/controller.hpp"
+#include "veer/avoidance/evasion.hpp"
+#include "veer/avoidance/obstacle_checker.hpp"
+#include "veer/avoidance/obstacle_motion.hpp"
+#include "veer/collision/distance_monitor.hpp"
+#include "veer/collision/path_checker.hpp"
+#include "veer/planning/local_planner.hpp"
+#include "veer/robot/robot_description.hpp"
+
+namespace veer::avoidance::detail {
+
+// The path ahead must keep at least the clearance the arm has now minus this slack (m), so that the check
+// does not flag the arm's own configuration when it is already inside the safe distance.
+constexpr double kClearanceSlack = 0.005;
+// A path is abandoned only when it comes this much (m) closer than a re-plan must keep: hysteresis, so that a
+// fresh local path that runs along its required clearance is not re-planned on the next frame's noise.
+constexpr double kCheckHysteresis = 0.01;
+// A motion that starts (or ends) closer to the static scene than static_clearance must keep only this much
+// (m) less than its ends have, so that an arm already near a table can still move away from it.
+constexpr double kStaticSlack = 1e-3;
+
+/// What the controller is made of: the shared robot description, the settings, the clock and the query
+/// workspaces (sized once). Changes only in its workspaces; everything a later step depends on is in
+/// ControllerMemory.
+struct ControllerContext {
+  ControllerContext(robot::RobotModel robot, std::span<const geometry::PlacedShape> static_scene,
+                    ControllerConfig config, StepClock clock);
+
+  [[nodiscard]] double elapsed_since(double t0) const { return clock() - t0; }
+  /// Clearance from the static scene that motions must keep when the nearest of their ends has `nearest_end`.
+  [[nodiscard]] double static_requirement(double nearest_end) const {
+    return std::max(0.0, std::min(config.static_clearance_m, nearest_end - kStaticSlack));
+  }
+  /// The checker's questions against `obstacles` at these clearances (margin, octree and sample cap from the
+  /// settings).
+  [[nodiscard]] ObstacleQuery query(const perception::ObstacleSet* obstacles, double dynamic_clearance_m,
+                                    double static_clearance_m);
+  /// The arm's position on the path being executed (by arc length when given, else the point nearest to q);
+  /// none when the path cannot place it.
+  [[nodiscard]] std::optional<planning::PathPosition> arm_position(const ControllerInput& in) const;
+
+  robot::RobotDescriptionPtr description;  ///< one description of the arm, shared by every query object below
+  const robot::RobotModel& robot;          ///< description's
+  ControllerConfig config;                 ///< validated settings
+  EvasionSettings evasion;                 ///< candidates of a step aside
+  StepClock clock;                         ///< times the stages and the deadline
+  collision::DistanceMonitor monitor;      ///< stage 1, measures ControllerMemory::seen
+  collision::PathChecker paths;            ///< stage 2, checks the path ahead
+  ObstacleChecker checker;                 ///< states and motions for the local goal, re-plans and steps aside
+  planning::JointBounds limits;            ///< the joint limits (the re-plan region stays within them)
+  planning::PlannerOptions planner;        ///< the local planner's settings
+  double arc_per_metre;                    ///< arc length per metre of the arm's fastest point (motion bound)
+  Eigen::VectorXd q;                       ///< the step's arm configuration (workspace)
+};
+
+/// Everything the controller remembers from one step to the next: with the step's input, it determines the
+/// step's decision (the controller is a deterministic state machine; the clock enters only through the
+/// deadline).
+struct ControllerMemory {
+  // The newest frame.
+  const perception::ObstacleSet* seen{nullptr};   ///< the newest set (measured by the monitor)
+  ObstacleTracker tracker;                        ///< obstacle velocities from frame to frame
+  perception::ObstacleSet swept;                  ///< `seen` swept along the obstacles' motion
+  const perception::ObstacleSet* ahead{nullptr};  ///< what the path ahead is checked against: seen or &swept
+  double obstacle_speed{0.0};                     ///< fastest tracked obstacle of the newest frame, m/s
+  // Latches.
+  bool stopped_close{false};            ///< set below the stop distance, cleared beyond the resume distance
+  Eigen::VectorXd evasion_target;       ///< where the last step aside goes (empty: none)
+  double evasion_clearance{0.0};        ///< its clearance from where the obstacles may be, when chosen
+  std::vector<Eigen::VectorXd> issued;  ///< waypoints of the last path this controller issued
+  /// A failed re-plan is not retried until a new frame arrives or the arm is on another path.
+  bool plan_failed{false};
+  const planning::JointPath* failed_path{nullptr};  ///< the path whose re-plan failed
+  std::size_t faults_caught{0};                     ///< times the step's last-resort catch fired
+};
+
+/// Turns `d` into a protective stop for `reason` (what it measured stays).
+Decision stop(Decision d, Reason reason);
+/// `d` switching to the new path `waypoints` for `reason`; remembers the waypoints as issued.
+Decision issue(ControllerMemory& memory, Decision d, std::vector<Eigen::VectorXd> waypoints, Reason reason);
+
+/// Stage 2 and 3: checks the rest of the executed path and, when it predicts a collision, finds the local goal
+/// and re-plans to it (path_ahead.cpp).
+Decision check_path_ahead(ControllerContext& c, ControllerMemory& m, const ControllerInput& in, double distance,
+                          Decision d);
+/// On a path this controller made, once the way is free: the shortcut to a later waypoint, if any (rejoin.cpp).
+Decision rejoin(ControllerContext& c, ControllerMemory& m, const ControllerInput& in, double distance, Decision d);
+/// What the step-aside stage made of a decision.
+struct Evasion {
+  bool taken{false};  ///< the arm steps aside (or keeps going to its step aside); else `decision` is as given
+  Decision decision;  ///< with the time spent looking, either way
+};
+/// A step aside when stopping would leave the arm where obstacles are coming (evasion.cpp).
+Evasion evade(ControllerContext& c, ControllerMemory& m, const ControllerInput& in, double distance, Decision d);
+
+}  // namespace veer::avoidance::detail
