@@ -9,3 +9,9 @@ veer_add_test(avoidance_test
   DEPS veer::avoidance veer::io)
 # Reuses the collision tests' voxel boxes and dense ground truth.
 target_include_directories(avoidance_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/collision)
+
+# Its own program: it replaces the global operator new to count the allocations of Controller::step.
+veer_add_test(avoidance_allocation_test
+  SOURCES controller_allocation_test.cpp
+  DEPS veer::avoidance)
+target_include_directories(avoidance_allocation_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/collision)

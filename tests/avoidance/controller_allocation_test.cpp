@@ -1,0 +1,131 @@
+// Controller::step allocates nothing on its per-frame branches once warm: the monitor-only branch (nothing within
+// the check distance) and the path-check branch (an obstacle near, the path ahead free). The re-plan and step-aside
+// branches allocate (new paths, OMPL); docs/avoidance.md lists which branch does what.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <span>
+
+#include "collision_test_support.hpp"
+#include "veer/avoidance/controller.hpp"
+#include "veer/robot/baxter.hpp"
+#include "veer/robot/forward_kinematics.hpp"
+
+// ---- allocation counter (local to this program; a shared one in tests/support can replace this block) ----
+namespace {
+std::atomic<long> allocations{0};
+}  // namespace
+
+// These replacements pair malloc with free by design; GCC, once it inlines them into a new-expression, takes the
+// pair for a mismatch.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+void* operator new(std::size_t size) {
+  ++allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+// ---- end of the allocation counter ----
+
+namespace veer::avoidance {
+namespace {
+
+using Eigen::Vector3d;
+using Eigen::VectorXd;
+
+constexpr double kResolution = 0.01;
+
+VectorXd arm(double s0) {
+  VectorXd q(7);
+  q << s0, 0.0, 0.0, 0.3, 0.0, 0.3, 0.0;
+  return q;
+}
+
+struct Scene {
+  robot::RobotModel robot = robot::baxter_arm(robot::BaxterArm::kLeft);
+  planning::JointPath path{{arm(-0.6), arm(0.6)}};  // a horizontal sweep of the outstretched arm
+
+  [[nodiscard]] Vector3d hand_at(const VectorXd& q) const {
+    robot::LinkPoses poses(robot.chain);
+    robot::forward_kinematics(robot.chain, std::span<const double>(q.data(), 7), poses);
+    const auto& s = robot.collision.shapes.back();
+    return (poses.X_WL[s.link] * s.X_LS).translation();
+  }
+};
+
+ControllerConfig config() {
+  ControllerConfig c;
+  c.deadline_s = 0.0;
+  return c;
+}
+
+// Runs `steps` steps of the arm at rest along the path from s0 (a new frame every other step) after a warm-up
+// of the same steps, and returns the allocations of the counted run; `check` sees every counted decision.
+template <class Check>
+long allocations_of_steps(Controller& c, const Scene& scene, const perception::ObstacleSet& set, double s0,
+                          const Check& check) {
+  constexpr int kSteps = 20;
+  VectorXd q = scene.path.at(s0);
+  const VectorXd qdot = VectorXd::Zero(7);
+  ControllerInput in;
+  in.qdot = std::span<const double>(qdot.data(), 7);
+  in.path = &scene.path;
+  in.obstacles = &set;
+  long counted = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int i = 0; i < kSteps; ++i) {
+      in.path_s = s0 + 0.002 * i;
+      q = scene.path.at(in.path_s);  // allocates here, outside the counted calls
+      in.q = std::span<const double>(q.data(), 7);
+      in.new_frame = i % 2 == 0;
+      const long before = allocations.load();
+      const Decision d = c.step(in);
+      const long after = allocations.load();
+      if (pass == 1) {
+        counted += after - before;
+        check(d);
+      }
+    }
+  }
+  return counted;
+}
+
+TEST(ControllerAllocation, MonitorOnlyBranchDoesNotAllocate) {
+  const Scene scene;
+  const test::VoxelBox far = test::voxel_box(Vector3d(2.0, 2.0, 2.0), Vector3d(2.1, 2.1, 2.1), kResolution);
+  const perception::ObstacleSet set = test::make_obstacles(std::span(&far, 1), kResolution);
+  Controller c(scene.robot, {}, config());
+  const long n = allocations_of_steps(c, scene, set, 0.1, [](const Decision& d) {
+    EXPECT_EQ(d.reason, Reason::kClear);
+    EXPECT_FALSE(d.path_checked);
+  });
+  EXPECT_EQ(n, 0);
+}
+
+TEST(ControllerAllocation, PathCheckBranchWithAFreePathDoesNotAllocate) {
+  const Scene scene;
+  // A cube where the hand was 0.2 rad ago: near (the path ahead is checked), but the sweep moves away from it.
+  const double s = 0.4;
+  const Vector3d c_W = scene.hand_at(scene.path.at(s - 0.2));
+  const test::VoxelBox behind =
+      test::voxel_box(c_W - Vector3d::Constant(0.03), c_W + Vector3d::Constant(0.03), kResolution);
+  const perception::ObstacleSet set = test::make_obstacles(std::span(&behind, 1), kResolution);
+  Controller c(scene.robot, {}, config());
+  const long n = allocations_of_steps(c, scene, set, s, [](const Decision& d) {
+    EXPECT_TRUE(d.path_checked);
+    EXPECT_FALSE(d.predicted.has_value());
+    EXPECT_TRUE(d.reason == Reason::kPathFree || d.reason == Reason::kApproaching) << to_string(d.reason);
+  });
+  EXPECT_EQ(n, 0);
+}
+
+}  // namespace
+}  // namespace veer::avoidance
