@@ -7,3 +7,8 @@ veer_add_test(avoidance_test
     controller_test.cpp
     global_path_test.cpp
   DEPS veer::avoidance veer::io veer_test_scenes)
+
+# Its own program: it links the counting operator new to count the allocations of Controller::step.
+veer_add_test(avoidance_allocation_test
+  SOURCES controller_allocation_test.cpp
+  DEPS veer::avoidance veer_test_scenes veer_allocation_counter)

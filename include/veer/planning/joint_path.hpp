@@ -1,17 +1,15 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
+
+#include "veer/collision/path_position.hpp"
 
 namespace veer::planning {
 
-/// A place on a JointPath addressed the way the path checker and the local goal use it: segment
-/// `segment` (from waypoint `segment` to waypoint `segment + 1`) at parameter `t` in [0, 1]
-/// (0 = its first waypoint, 1 = its last). A path of one waypoint has the single position {0, 0}.
-struct PathPosition {
-  int segment{0};  ///< segment index, 0 .. segment_count() - 1 (0 when the path has one waypoint)
-  double t{0.0};   ///< parameter along the segment, [0, 1]
-};
+/// A place on a JointPath: the path checker's position type (one type for both layers).
+using PathPosition = collision::PathPosition;
 
 /// A piecewise-linear path in joint space: waypoints of one dimension, followed by straight
 /// segments. Arc length s is the Euclidean length in joint space (rad for revolute joints),
@@ -62,6 +60,14 @@ class JointPath {
   /// e.g. to find "the index and parameter where the arm is now". Throws veer::InputError on a
   /// dimension mismatch or a non-finite `q`.
   [[nodiscard]] PathPosition closest_position(const Eigen::VectorXd& q) const;
+
+  // The same queries for per-frame code: a status (an empty optional) instead of an exception.
+  /// True when `position` lies on the path (segment in range, t in [0, 1]). Never throws.
+  [[nodiscard]] bool contains(const PathPosition& position) const;
+  /// position_at(s), or none when `s` is NaN. Never throws, never allocates.
+  [[nodiscard]] std::optional<PathPosition> find_position_at(double s) const;
+  /// closest_position(q), or none on a dimension mismatch or a non-finite `q`. Never throws, never allocates.
+  [[nodiscard]] std::optional<PathPosition> find_closest_position(const Eigen::VectorXd& q) const;
 
   /// The rest of the path from `from` to the end; its first waypoint is at(from).
   [[nodiscard]] JointPath sub_path(const PathPosition& from) const;
