@@ -1,6 +1,5 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(yaml-cpp REQUIRED)  # scene files of check-path
 
 # Every file in commands/ is one subcommand that defines
 # veer::cli::register_<file stem>(CLI::App&, veer::cli::Context&).
@@ -17,8 +16,8 @@ endforeach()
 configure_file(command_list.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/command_list.hpp @ONLY)
 
 veer_add_executable(veer
-  SOURCES main.cpp cli_support.cpp ${command_sources}
-  DEPS veer::veer CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp)
+  SOURCES main.cpp shape_obstacles.cpp ${command_sources}
+  DEPS veer::veer CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(veer PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(replay)  # veer_replay_html: self-contained HTML replays, linked into veer
 install(TARGETS veer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -24,7 +24,4 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Reads a whole text file; throws veer::InputError naming the file when it cannot.
-std::string read_text_file(const std::string& path);
-
 }  // namespace veer::cli

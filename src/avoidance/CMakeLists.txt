@@ -1,5 +1,3 @@
-find_package(yaml-cpp REQUIRED)
-
 veer_add_layer(avoidance
   SOURCES
     controller_config.cpp
@@ -9,5 +7,4 @@ veer_add_layer(avoidance
     obstacle_motion.cpp
     controller.cpp
     global_path.cpp
-  PUBLIC_DEPS veer::collision veer::planning veer::perception veer::robot veer::geometry
-  PRIVATE_DEPS yaml-cpp)
+  PUBLIC_DEPS veer::collision veer::planning veer::perception veer::robot veer::geometry)

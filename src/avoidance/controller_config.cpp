@@ -1,13 +1,7 @@
 #include "veer/avoidance/controller_config.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
-#include <functional>
-#include <limits>
-#include <map>
 
-#include "common/yaml_fields.hpp"
 #include "veer/error.hpp"
 #include "veer/planning/local_planner.hpp"
 
@@ -51,81 +45,6 @@ void ControllerConfig::validate(const std::string& where) const {
   check(std::isfinite(stale_timeout_s) && stale_timeout_s > 0.0, where, "stale_timeout", "must be > 0");
   check(std::isfinite(deadline_s) && deadline_s >= 0.0, where, "deadline", "must be >= 0");
   check(max_path_checks > 0, where, "max_path_checks", "must be > 0");
-}
-
-ControllerConfig parse_controller_config(const std::string& yaml_text, const std::string& where,
-                                         const ControllerConfig& defaults) {
-  ControllerConfig c = defaults;
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(where + ": not valid YAML: " + e.msg);
-  }
-  if (root.IsNull()) {
-    c.validate(where);
-    return c;
-  }
-  if (!root.IsMap()) throw InputError(where + ": must be a map of controller settings");
-
-  const detail::YamlFields f(where);
-  using Setter = std::function<void(const YAML::Node&, const std::string&)>;
-  const auto real = [&](double& field) {
-    return Setter([&field, &f](const YAML::Node& n, const std::string& name) { field = f.number(n, name); });
-  };
-  const std::map<std::string, Setter> setters = {
-      {"safe_distance", real(c.safe_distance_m)},
-      {"stop_distance", real(c.stop_distance_m)},
-      {"check_distance", real(c.check_distance_m)},
-      {"prediction_horizon", real(c.prediction_horizon_s)},
-      {"min_tracked_speed", real(c.min_tracked_speed_mps)},
-      {"obstacle_margin", real(c.obstacle_margin_m)},
-      {"static_clearance", real(c.static_clearance_m)},
-      {"local_goal_margin", real(c.local_goal_margin_m)},
-      {"local_goal_resolution", real(c.local_goal_resolution)},
-      {"resume_distance", real(c.resume_distance_m)},
-      {"min_speed_factor", real(c.min_speed_factor)},
-      {"plan_region", real(c.plan_region_rad)},
-      {"evade_speed", real(c.evade_speed_scale)},
-      {"plan_budget", real(c.plan_budget_s)},
-      {"stale_timeout", real(c.stale_timeout_s)},
-      {"deadline", real(c.deadline_s)},
-      {"planner",
-       [&](const YAML::Node& n, const std::string& name) {
-         if (!n.IsScalar()) f.fail(name, "must be a planner name");
-         c.planner = n.Scalar();
-       }},
-      {"plan_max_iterations",
-       [&](const YAML::Node& n, const std::string& name) { c.plan_max_iterations = f.integer(n, name); }},
-      {"shortcut_attempts",
-       [&](const YAML::Node& n, const std::string& name) {
-         const std::int64_t v = f.integer(n, name);
-         check(v >= 0 && v <= std::numeric_limits<int>::max(), where, name, "must be in [0, 2^31)");
-         c.shortcut_attempts = static_cast<int>(v);
-       }},
-      {"max_path_checks",
-       [&](const YAML::Node& n, const std::string& name) {
-         const std::int64_t v = f.integer(n, name);
-         check(v > 0 && v <= std::numeric_limits<int>::max(), where, name, "must be in (0, 2^31)");
-         c.max_path_checks = static_cast<int>(v);
-       }},
-      {"seed",
-       [&](const YAML::Node& n, const std::string& name) {
-         const std::int64_t v = f.integer(n, name);
-         check(v >= 0 && v <= std::numeric_limits<std::uint32_t>::max(), where, name, "must be in [0, 2^32)");
-         c.seed = static_cast<std::uint32_t>(v);
-       }},
-      {"evade", [&](const YAML::Node& n, const std::string& name) { c.evade = f.boolean(n, name); }},
-      {"use_octree", [&](const YAML::Node& n, const std::string& name) { c.use_octree = f.boolean(n, name); }},
-  };
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    const auto it = setters.find(key);
-    if (it == setters.end()) f.fail(key, "unknown field");
-    it->second(kv.second, key);
-  }
-  c.validate(where);
-  return c;
 }
 
 }  // namespace veer::avoidance

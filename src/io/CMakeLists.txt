@@ -6,6 +6,14 @@ veer_add_layer(io
     lzf.cpp
     point_cloud_file.cpp
     depth_png.cpp
+    fields.cpp
+    builtin_robot.cpp
+    robot_reader.cpp
+    shape_reader.cpp
+    shape_file.cpp
+    controller_config_file.cpp
+    collision_override_file.cpp
     scenario_file.cpp
+    path_check_file.cpp
   PUBLIC_DEPS veer::perception veer::sim
   PRIVATE_DEPS PNG::PNG yaml-cpp)

@@ -1,37 +1,23 @@
 #include "veer/io/scenario_file.hpp"
 
-#include <yaml-cpp/yaml.h>
-
-#include <cmath>
-#include <fstream>
 #include <limits>
-#include <set>
-#include <sstream>
 
-#include "common/yaml_fields.hpp"
-#include "veer/avoidance/global_path.hpp"
+#include "readers.hpp"
 #include "veer/error.hpp"
-#include "veer/robot/baxter.hpp"
-#include "veer/robot/urdf.hpp"
+#include "veer/sim/avoidance_policy.hpp"
 #include "veer/sim/motion.hpp"
 
 namespace veer::io {
 namespace {
 
 // Reads one scenario document, naming `where` and the field in every error.
-class Parser : private detail::YamlFields {
+class Parser : private detail::Fields {
  public:
   Parser(std::string where, std::filesystem::path base_dir)
-      : YamlFields(std::move(where)), base_dir_(std::move(base_dir)) {}
+      : Fields(std::move(where)), base_dir_(std::move(base_dir)) {}
 
   sim::Scenario parse(std::string_view yaml) {
-    YAML::Node root;
-    try {
-      root = YAML::Load(std::string(yaml));
-    } catch (const YAML::ParserException& e) {
-      throw InputError(where() + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                       ": YAML syntax error: " + e.msg);
-    }
+    const YAML::Node root = detail::load_document(std::string(yaml), where());
     if (!root.IsMap()) fail("top level", "must be a map of fields (name, robot, start, ...)");
     only_keys(root, "", {"name",      "description", "robot",        "start",
                          "goal",      "path",        "speed_scale",  "max_acceleration",
@@ -42,10 +28,10 @@ class Parser : private detail::YamlFields {
 
     const std::string name = string(required(root, "name"), "name");
     if (name.empty()) fail("name", "must not be empty");
-    const auto [source, model] = robot(required(root, "robot"));
-    sim::Scenario s(model);
+    detail::NamedRobot robot = detail::read_robot(*this, required(root, "robot"), "robot", base_dir_);
+    sim::Scenario s(std::move(robot.model));
     s.name = name;
-    s.robot_source = source;
+    s.robot_source = std::move(robot.source);
     s.source = where();
     if (root["description"]) s.description = string(root["description"], "description");
 
@@ -93,22 +79,22 @@ class Parser : private detail::YamlFields {
         const std::string field = "static[" + std::to_string(i) + "]";
         only_keys(st[i], field, {"name", "sphere", "capsule", "cylinder", "box"});
         const std::string shape_name = st[i]["name"] ? string(st[i]["name"], field + ".name") : field;
-        s.scene.add_static(shape_name, shape(st[i], field));
+        s.scene.add_static(shape_name, detail::world_shape(*this, st[i], field));
       }
     }
     const YAML::Node obstacles = required(root, "obstacles");
     if (!obstacles.IsSequence()) fail("obstacles", "must be a list of shapes with motions");
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      const std::string field = "obstacles[" + std::to_string(i) + "]";
+      const std::string field = item("obstacles", i);
       only_keys(obstacles[i], field, {"name", "sphere", "capsule", "cylinder", "box", "motion"});
       const std::string obstacle_name = obstacles[i]["name"] ? string(obstacles[i]["name"], field + ".name") : field;
-      geometry::PlacedShape placed = shape(obstacles[i], field);
+      geometry::PlacedShape placed = detail::world_shape(*this, obstacles[i], field);
       sim::Motion motion;
       if (const YAML::Node m = obstacles[i]["motion"]) motion = this->motion(m, field + ".motion");
       s.scene.add_obstacle(obstacle_name, std::move(placed), std::move(motion));
     }
 
-    if (const YAML::Node p = root["plan"]) plan_global(p, s, root["goal"].IsDefined());
+    if (const YAML::Node p = root["plan"]) s.plan = plan(p, root["goal"].IsDefined());
 
     if (root["safe_distance"]) {
       s.safe_distance = number(root["safe_distance"], "safe_distance");
@@ -116,7 +102,7 @@ class Parser : private detail::YamlFields {
     }
     s.duration_s = number(required(root, "duration"), "duration");
     if (!(s.duration_s > 0.0 && s.duration_s <= 3600.0)) fail("duration", "must be in (0, 3600] s");
-    if (const YAML::Node seed = root["seed"]) s.seed = unsigned_integer(seed, "seed");
+    if (const YAML::Node seed = root["seed"]) s.seed = non_negative_integer(seed, "seed");
     if (root["control_rate"]) {
       s.control_rate_hz = number(root["control_rate"], "control_rate");
       if (!(s.control_rate_hz > 0.0 && s.control_rate_hz <= 10000.0)) fail("control_rate", "must be in (0, 10000] Hz");
@@ -127,10 +113,8 @@ class Parser : private detail::YamlFields {
     if (const YAML::Node d = root["simulate_delay"]) s.delay = delay(d);
     s.perception = perception(root["perception"], root["workspace"]);
     if (const YAML::Node c = root["controller"]) {
-      YAML::Emitter out;
-      out << c;
-      s.controller_yaml = out.c_str();
-      s.controller_where = where() + ": controller";
+      s.controller =
+          detail::read_controller_config(Fields(where() + ": controller"), c, sim::scenario_controller_defaults(s));
     }
     if (const YAML::Node e = root["expect"]) {
       only_keys(e, "expect", {"feasible", "baseline_collides"});
@@ -142,53 +126,35 @@ class Parser : private detail::YamlFields {
   }
 
  private:
-  // `plan`: the global path from start to goal is planned against the static shapes instead of the straight line.
-  void plan_global(const YAML::Node& node, sim::Scenario& s, bool has_goal) {
+  // `plan`: the global path from start to goal is to be planned against the static shapes (sim::prepare_scenario).
+  sim::GlobalPlanRequest plan(const YAML::Node& node, bool has_goal) const {
     if (!has_goal) fail("plan", "needs 'goal' (a given 'path' is followed as it is)");
     only_keys(node, "plan", {"planner", "clearance", "budget", "seed"});
-    planning::PlannerOptions options = planning::global_planner_options();
-    if (node["planner"]) options.planner = string(node["planner"], "plan.planner");
-    double clearance = 0.02;
+    sim::GlobalPlanRequest r;
+    if (node["planner"]) r.options.planner = string(node["planner"], "plan.planner");
     if (node["clearance"]) {
-      clearance = number(node["clearance"], "plan.clearance");
-      if (!(clearance >= 0.0)) fail("plan.clearance", "must be >= 0 (m)");
+      r.clearance_m = number(node["clearance"], "plan.clearance");
+      if (!(r.clearance_m >= 0.0)) fail("plan.clearance", "must be >= 0 (m)");
     }
     if (node["budget"]) {
-      options.time_budget_s = number(node["budget"], "plan.budget");
-      if (!(options.time_budget_s > 0.0 && options.time_budget_s <= 60.0)) fail("plan.budget", "must be in (0, 60] s");
+      r.options.time_budget_s = number(node["budget"], "plan.budget");
+      if (!(r.options.time_budget_s > 0.0 && r.options.time_budget_s <= 60.0))
+        fail("plan.budget", "must be in (0, 60] s");
     }
-    const std::uint64_t seed = node["seed"] ? unsigned_integer(node["seed"], "plan.seed") : 1;
-    if (seed > 0xffffffffULL) fail("plan.seed", "must be below 2^32");
-    std::vector<geometry::PlacedShape> statics;
-    s.scene.static_shapes(statics);
-    planning::PlanResult r;
-    try {
-      r = avoidance::plan_global_path(s.robot, statics, s.waypoints.front(), s.waypoints.back(), clearance, options,
-                                      static_cast<std::uint32_t>(seed));
-    } catch (const InputError& e) {
-      fail("plan", e.what());
+    if (node["seed"]) {
+      r.seed = static_cast<std::uint32_t>(
+          integer(node["seed"], "plan.seed", 0, 0xffffffffLL, "a non-negative integer below 2^32"));
     }
-    if (r.status != planning::PlanStatus::kSolved || !r.path) {
-      fail("plan", std::string("no global path from start to goal clear of the static shapes: ") +
-                       planning::to_string(r.status) + " within " + text(options.time_budget_s) + " s");
-    }
-    s.waypoints = r.path->waypoints();
+    return r;
   }
 
-  std::uint64_t unsigned_integer(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(field, "must be a non-negative integer");
-    const std::string& s = node.Scalar();
-    if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 19) {
-      fail(field, "must be a non-negative integer, got '" + s + "'");
-    }
-    return std::stoull(s);
+  std::uint64_t non_negative_integer(const YAML::Node& node, const std::string& field) const {
+    return static_cast<std::uint64_t>(
+        integer(node, field, 0, std::numeric_limits<std::int64_t>::max(), "a non-negative integer"));
   }
 
   int positive_int(const YAML::Node& node, const std::string& field, int max) const {
-    const std::uint64_t v = unsigned_integer(node, field);
-    if (v < 1 || v > static_cast<std::uint64_t>(max))
-      fail(field, "must be an integer in [1, " + std::to_string(max) + "]");
-    return static_cast<int>(v);
+    return static_cast<int>(integer(node, field, 1, max, "an integer in [1, " + std::to_string(max) + "]"));
   }
 
   // A joint vector of the robot's size, each value within its joint's limits.
@@ -209,30 +175,6 @@ class Parser : private detail::YamlFields {
       }
     }
     return q;
-  }
-
-  std::pair<sim::RobotSource, robot::RobotModel> robot(const YAML::Node& node) const {
-    sim::RobotSource source;
-    if (node.IsScalar()) {
-      source.builtin = node.Scalar();
-      if (source.builtin == robot::baxter_arm_name(robot::BaxterArm::kLeft)) {
-        return {source, robot::baxter_arm(robot::BaxterArm::kLeft)};
-      }
-      if (source.builtin == robot::baxter_arm_name(robot::BaxterArm::kRight)) {
-        return {source, robot::baxter_arm(robot::BaxterArm::kRight)};
-      }
-      fail("robot", "unknown built-in robot '" + source.builtin + "' (known: baxter_left, baxter_right)");
-    }
-    only_keys(node, "robot", {"urdf", "base", "tip"});
-    const std::filesystem::path file = string(required(node, "urdf", "robot"), "robot.urdf");
-    source.urdf = file.is_absolute() ? file : base_dir_ / file;
-    source.base = string(required(node, "base", "robot"), "robot.base");
-    source.tip = string(required(node, "tip", "robot"), "robot.tip");
-    try {
-      return {source, robot::load_urdf(source.urdf, source.base, source.tip)};
-    } catch (const InputError& e) {
-      fail("robot", e.what());
-    }
   }
 
   sim::ScenarioCamera camera(const YAML::Node& node) const {
@@ -281,57 +223,6 @@ class Parser : private detail::YamlFields {
     }
     if (node["edge_dropout"]) n.edge_dropout = boolean(node["edge_dropout"], "camera.noise.edge_dropout");
     return n;
-  }
-
-  Eigen::Quaterniond rotation(const YAML::Node& node, const std::string& field) const {
-    const Eigen::Vector4d v = vector(node, field, 4);
-    const double norm = v.norm();
-    // Files carry rounded quaternions (0.7071); anything farther from unit length is a mistake, not rounding.
-    if (!(std::abs(norm - 1.0) <= 1e-3)) fail(field, "must be a unit quaternion [x, y, z, w], has norm " + text(norm));
-    return Eigen::Quaterniond(v[3], v[0], v[1], v[2]).normalized();
-  }
-
-  // The one shape of a static or obstacle entry (world frame).
-  geometry::PlacedShape shape(const YAML::Node& entry, const std::string& field) const {
-    int count = 0;
-    for (const char* type : {"sphere", "capsule", "cylinder", "box"}) count += entry[type] ? 1 : 0;
-    if (count != 1) fail(field, "needs exactly one shape: sphere, capsule, cylinder or box");
-    geometry::PlacedShape placed;
-    if (const YAML::Node n = entry["sphere"]) {
-      const std::string f = field + ".sphere";
-      only_keys(n, f, {"radius", "center"});
-      placed.shape = geometry::Sphere{positive(required(n, "radius", f), f + ".radius")};
-      placed.X_WS.translation() = vector3(required(n, "center", f), f + ".center");
-    } else if (const YAML::Node c = entry["capsule"]) {
-      const std::string f = field + ".capsule";
-      only_keys(c, f, {"radius", "a", "b"});
-      const double r = positive(required(c, "radius", f), f + ".radius");
-      placed = sim::capsule_between(vector3(required(c, "a", f), f + ".a"), vector3(required(c, "b", f), f + ".b"), r,
-                                    where() + ": " + f);
-    } else if (const YAML::Node y = entry["cylinder"]) {
-      const std::string f = field + ".cylinder";
-      only_keys(y, f, {"radius", "a", "b"});
-      const double r = positive(required(y, "radius", f), f + ".radius");
-      const Eigen::Vector3d a = vector3(required(y, "a", f), f + ".a");
-      const Eigen::Vector3d b = vector3(required(y, "b", f), f + ".b");
-      if (!((b - a).norm() > 0.0)) fail(f, "a and b must differ (the cylinder's end disc centres)");
-      placed.shape = geometry::Cylinder{r, (b - a).norm()};
-      placed.X_WS.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), b - a).toRotationMatrix();
-      placed.X_WS.translation() = 0.5 * (a + b);
-    } else {
-      const YAML::Node b = entry["box"];
-      const std::string f = field + ".box";
-      only_keys(b, f, {"size", "position", "rotation"});
-      const Eigen::Vector3d size = vector3(required(b, "size", f), f + ".size");
-      for (int k = 0; k < 3; ++k) {
-        if (!(size[k] > 0.0)) fail(f + ".size[" + std::to_string(k) + "]", "must be positive, got " + text(size[k]));
-      }
-      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-      X.translation() = vector3(required(b, "position", f), f + ".position");
-      if (b["rotation"]) X.linear() = rotation(b["rotation"], f + ".rotation").toRotationMatrix();
-      placed = sim::box_at(size, X, where() + ": " + f);
-    }
-    return placed;
   }
 
   sim::Motion motion(const YAML::Node& node, const std::string& field) const {
@@ -400,12 +291,7 @@ class Parser : private detail::YamlFields {
 }  // namespace
 
 sim::Scenario read_scenario_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path.string() + ": read error");
-  return parse_scenario(text.str(), path.string(), path.parent_path());
+  return parse_scenario(detail::read_file_text(path), path.string(), path.parent_path());
 }
 
 sim::Scenario parse_scenario(std::string_view yaml, const std::string& where, const std::filesystem::path& base_dir) {

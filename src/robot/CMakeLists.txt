@@ -1,5 +1,4 @@
 find_package(urdfdom REQUIRED)
-find_package(yaml-cpp REQUIRED)
 
 veer_add_layer(robot
   SOURCES
@@ -10,7 +9,6 @@ veer_add_layer(robot
     shape_extent.cpp
     urdf.cpp
     baxter.cpp
-    collision_override.cpp
     motion_bound.cpp
   PUBLIC_DEPS veer::geometry
-  PRIVATE_DEPS urdfdom::urdfdom_model yaml-cpp)
+  PRIVATE_DEPS urdfdom::urdfdom_model)

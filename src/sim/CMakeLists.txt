@@ -14,6 +14,7 @@ veer_add_layer(sim
     ray_cast.cpp
     scene.cpp
     scenario.cpp
+    prepare_scenario.cpp
     ground_truth.cpp
     follow_path_policy.cpp
     avoidance_policy.cpp

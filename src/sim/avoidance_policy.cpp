@@ -32,7 +32,7 @@ std::vector<geometry::PlacedShape> static_shapes(const Scenario& s) {
 
 }  // namespace
 
-avoidance::ControllerConfig scenario_controller_config(const Scenario& s) {
+avoidance::ControllerConfig scenario_controller_defaults(const Scenario& s) {
   avoidance::ControllerConfig defaults;
   // The scenario's safe distance sets the scale; the other distances keep their default proportions to it.
   const double scale = s.safe_distance / defaults.safe_distance_m;
@@ -41,8 +41,14 @@ avoidance::ControllerConfig scenario_controller_config(const Scenario& s) {
   defaults.resume_distance_m *= scale;
   defaults.check_distance_m = s.safe_distance + (defaults.check_distance_m - 0.10);
   defaults.seed = static_cast<std::uint32_t>(s.seed);
-  const std::string where = s.controller_where.empty() ? s.source + ": controller" : s.controller_where;
-  return avoidance::parse_controller_config(s.controller_yaml, where, defaults);
+  return defaults;
+}
+
+avoidance::ControllerConfig scenario_controller_config(const Scenario& s) {
+  if (s.controller) return *s.controller;
+  const avoidance::ControllerConfig defaults = scenario_controller_defaults(s);
+  defaults.validate(s.source + ": controller");
+  return defaults;
 }
 
 struct AvoidancePolicy::State {

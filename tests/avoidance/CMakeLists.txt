@@ -1,6 +1,5 @@
 veer_add_test(avoidance_test
   SOURCES
-    controller_config_test.cpp
     static_obstacles_test.cpp
     obstacle_checker_test.cpp
     obstacle_motion_test.cpp

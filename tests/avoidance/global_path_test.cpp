@@ -8,6 +8,7 @@
 #include "veer/io/scenario_file.hpp"
 #include "veer/robot/baxter.hpp"
 #include "veer/robot/motion_bound.hpp"
+#include "veer/sim/prepare_scenario.hpp"
 
 namespace veer::avoidance {
 namespace {
@@ -74,12 +75,13 @@ duration: 2.0
 TEST(GlobalPath, ScenarioFilesPlanTheirPathWhenAsked) {
   const sim::Scenario straight = io::parse_scenario(scenario(""), "s.yaml", ".");
   EXPECT_EQ(straight.waypoints.size(), 2u);
-  const sim::Scenario planned = io::parse_scenario(scenario("plan: {clearance: 0.01, seed: 3}\n"), "s.yaml", ".");
+  const sim::Scenario planned =
+      sim::prepare_scenario(io::parse_scenario(scenario("plan: {clearance: 0.01, seed: 3}\n"), "s.yaml", "."));
   EXPECT_EQ(planned.waypoints.front(), straight.waypoints.front());
   EXPECT_EQ(planned.waypoints.back(), straight.waypoints.back());
   const auto error_of = [](const std::string& yaml) -> std::string {
     try {
-      (void)io::parse_scenario(yaml, "s.yaml", ".");
+      (void)sim::prepare_scenario(io::parse_scenario(yaml, "s.yaml", "."));
     } catch (const InputError& e) {
       return e.what();
     }

@@ -28,23 +28,23 @@ file(WRITE ${scenes}/urdf.yaml "robot: {urdf: ${VEER_SHARED_DATA_DIR}/robots/bax
 
 veer_add_cli_test(check_path_urdf ARGS check-path ${scenes}/urdf.yaml --json EXIT 1 OUTPUT "\"status\":\"collision\"")
 veer_add_cli_test(check_path_short_waypoint ARGS check-path ${scenes}/short_waypoint.yaml EXIT 2
-  OUTPUT "short_waypoint.yaml: field 'path\\[0\\]': 3 values, need 7")
+  OUTPUT "short_waypoint.yaml: path\\[0\\]: 3 values, need 7")
 veer_add_cli_test(check_path_unknown_robot ARGS check-path ${scenes}/unknown_robot.yaml EXIT 2
-  OUTPUT "unknown_robot.yaml: field 'robot': unknown built-in robot 'puma'")
+  OUTPUT "unknown_robot.yaml: robot: unknown built-in robot 'puma'")
 veer_add_cli_test(check_path_bad_shape ARGS check-path ${scenes}/bad_shape.yaml EXIT 2
-  OUTPUT "bad_shape.yaml: field 'obstacles.shapes\\[0\\].type': unknown shape type 'torus'")
+  OUTPUT "bad_shape.yaml: obstacles.shapes\\[0\\].type: unknown shape type 'torus'")
 veer_add_cli_test(check_path_negative_radius ARGS check-path ${scenes}/negative_radius.yaml EXIT 2
-  OUTPUT "negative_radius.yaml: field 'obstacles.shapes\\[0\\].radius': must be > 0")
+  OUTPUT "negative_radius.yaml: obstacles.shapes\\[0\\].radius: must be positive")
 veer_add_cli_test(check_path_text_number ARGS check-path ${scenes}/text_number.yaml EXIT 2
-  OUTPUT "text_number.yaml: field 'check.min_step': must be a number, got 'small'")
+  OUTPUT "text_number.yaml: check.min_step: must be a number, got 'small'")
 veer_add_cli_test(check_path_bad_method ARGS check-path ${scenes}/bad_method.yaml EXIT 2
-  OUTPUT "bad_method.yaml: field 'check.method': must be 'adaptive' or 'fixed'")
+  OUTPUT "bad_method.yaml: check.method: must be 'adaptive' or 'fixed'")
 veer_add_cli_test(check_path_bad_start ARGS check-path ${scenes}/bad_start.yaml EXIT 2
-  OUTPUT "bad_start.yaml: field 'start.segment': must be a whole number in \\[0, 0\\]")
+  OUTPUT "bad_start.yaml: start.segment: must be a whole number in \\[0, 0\\]")
 veer_add_cli_test(check_path_no_obstacles ARGS check-path ${scenes}/no_obstacles.yaml EXIT 2
-  OUTPUT "no_obstacles.yaml: field 'obstacles': missing")
+  OUTPUT "no_obstacles.yaml: obstacles: missing")
 veer_add_cli_test(check_path_unknown_field ARGS check-path ${scenes}/unknown_field.yaml EXIT 2
-  OUTPUT "unknown_field.yaml: field 'speed': unknown field")
+  OUTPUT "unknown_field.yaml: speed: unknown field")
 veer_add_cli_test(check_path_missing_cloud ARGS check-path ${scenes}/missing_cloud.yaml EXIT 2
   OUTPUT "nowhere.pcd")
 veer_add_cli_test(check_path_truncated ARGS check-path ${scenes}/truncated.yaml EXIT 2

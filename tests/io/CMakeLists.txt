@@ -5,4 +5,11 @@ veer_add_test(io_test
     lzf_test.cpp
     point_cloud_file_test.cpp
     depth_png_test.cpp
+    fields_test.cpp
+    shape_file_test.cpp
+    path_check_file_test.cpp
+    scenario_file_test.cpp
+    controller_config_file_test.cpp
+    collision_override_file_test.cpp
+    prepare_scenario_test.cpp
   DEPS veer::io PNG::PNG)

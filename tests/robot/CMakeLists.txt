@@ -9,7 +9,6 @@ veer_add_test(robot_test
     collision_model_test.cpp
     urdf_test.cpp
     baxter_test.cpp
-    collision_override_test.cpp
     motion_bound_test.cpp
   DEPS veer::robot urdfdom::urdfdom_model)
 

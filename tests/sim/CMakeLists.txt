@@ -13,6 +13,6 @@ veer_add_test(sim_no_allocation_test
 
 # Scenario files, ground truth, the learned empty cell, the closed loop and the scenario suite.
 veer_add_test(sim_closed_loop_test
-  SOURCES scenario_file_test.cpp ground_truth_test.cpp closed_loop_test.cpp scenario_suite_test.cpp
+  SOURCES ground_truth_test.cpp closed_loop_test.cpp scenario_suite_test.cpp
           avoidance_policy_test.cpp empty_cell_test.cpp
   DEPS veer::io veer::sim)

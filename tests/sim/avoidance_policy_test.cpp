@@ -7,6 +7,7 @@
 #include "veer/error.hpp"
 #include "veer/io/scenario_file.hpp"
 #include "veer/sim/closed_loop.hpp"
+#include "veer/sim/default_scenario.hpp"
 
 namespace veer::sim {
 namespace {
@@ -33,23 +34,39 @@ TEST(AvoidancePolicy, AvoidsTheForearmOfTheDefaultDemoAndReachesTheGoal) {
   EXPECT_EQ(r.report.rejected_decisions, 0);
 }
 
+// The demo scenario with a safe distance of 0.2 m and `controller_block` (a file's text).
+Scenario with_controller_block(const std::string& controller_block) {
+  std::string yaml(default_scenario_yaml());
+  const std::string safe = "safe_distance: 0.10";
+  yaml.replace(yaml.find(safe), safe.size(), "safe_distance: 0.2");
+  return io::parse_scenario(yaml + controller_block, "x.yaml", ".");
+}
+
 TEST(AvoidancePolicy, ScenarioControllerBlocksAreReadOverScaledDefaults) {
-  Scenario s = io::read_scenario_file(test::source_file("data/scenarios/crossing.yaml"));
-  s.safe_distance = 0.2;
-  s.controller_yaml = "{plan_budget: 0.05}";
-  s.controller_where = "x.yaml: controller";
+  const Scenario s = with_controller_block("controller: {plan_budget: 0.05}\n");
   const avoidance::ControllerConfig c = scenario_controller_config(s);
   EXPECT_EQ(c.safe_distance_m, 0.2);
   EXPECT_NEAR(c.stop_distance_m, 2.0 * avoidance::ControllerConfig{}.stop_distance_m, 1e-12);
   EXPECT_EQ(c.plan_budget_s, 0.05);
-  s.controller_yaml = "{plan_budgit: 1}";
   try {
-    (void)scenario_controller_config(s);
+    (void)with_controller_block("controller: {plan_budgit: 1}\n");
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("x.yaml: controller: plan_budgit: unknown field"), std::string::npos)
         << e.what();
   }
+}
+
+// Without a block the controller gets the same scaled defaults.
+TEST(AvoidancePolicy, ScenariosWithoutAControllerBlockGetTheScaledDefaults) {
+  const Scenario s = with_controller_block("");
+  EXPECT_FALSE(s.controller.has_value());
+  const avoidance::ControllerConfig c = scenario_controller_config(s);
+  const avoidance::ControllerConfig d = scenario_controller_defaults(s);
+  EXPECT_EQ(c.safe_distance_m, 0.2);
+  EXPECT_EQ(c.stop_distance_m, d.stop_distance_m);
+  EXPECT_EQ(c.check_distance_m, d.check_distance_m);
+  EXPECT_EQ(c.seed, d.seed);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "veer/error.hpp"
 #include "veer/io/depth_png.hpp"
 #include "veer/io/point_cloud_file.hpp"
+#include "veer/io/quaternion.hpp"
 #include "veer/perception/obstacle_pipeline.hpp"
 
 namespace veer::cli {
@@ -56,9 +57,9 @@ Eigen::Isometry3d parse_pose(const std::string& text) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   if (text.empty()) return X;
   const auto v = parse_list(text, 7, "--camera-pose");
-  const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);  // given as x, y, z, w
-  if (!(std::abs(q.norm() - 1.0) < 1e-3)) throw UsageError("--camera-pose: quaternion is not unit length");
-  X.linear() = q.normalized().toRotationMatrix();
+  const auto q = io::unit_quaternion_xyzw(Eigen::Vector4d(v[3], v[4], v[5], v[6]));
+  if (!q) throw UsageError("--camera-pose: quaternion is not unit length");
+  X.linear() = q->toRotationMatrix();
   X.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
   return X;
 }

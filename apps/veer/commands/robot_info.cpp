@@ -9,8 +9,8 @@
 
 #include "cli_support.hpp"
 #include "veer/error.hpp"
-#include "veer/robot/baxter.hpp"
-#include "veer/robot/collision_override.hpp"
+#include "veer/io/builtin_robot.hpp"
+#include "veer/io/collision_override_file.hpp"
 #include "veer/robot/forward_kinematics.hpp"
 #include "veer/robot/motion_bound.hpp"
 #include "veer/robot/urdf.hpp"
@@ -96,9 +96,8 @@ robot::RobotModel load_model(const RobotInfoOptions& o) {
     if (!o.builtin.empty()) {
       if (!o.base.empty() || !o.tip.empty()) throw UsageError("--base/--tip only apply to --urdf");
       const auto collision = o.coarse ? robot::BaxterCollision::kCoarse : robot::BaxterCollision::kDetailed;
-      if (o.builtin == "baxter_left") return robot::baxter_arm(robot::BaxterArm::kLeft, collision, o.padding);
-      if (o.builtin == "baxter_right") return robot::baxter_arm(robot::BaxterArm::kRight, collision, o.padding);
-      throw UsageError("--builtin: unknown model '" + o.builtin + "' (baxter_left, baxter_right)");
+      if (auto found = io::builtin_robot(o.builtin, collision, o.padding)) return std::move(*found);
+      throw UsageError("--builtin: unknown model '" + o.builtin + "' (" + io::builtin_robot_names() + ")");
     }
     if (o.base.empty() || o.tip.empty()) throw UsageError("--urdf needs --base LINK and --tip LINK");
     if (o.coarse) throw UsageError("--coarse only applies to --builtin");
@@ -108,7 +107,7 @@ robot::RobotModel load_model(const RobotInfoOptions& o) {
     return robot::load_urdf(o.urdf, o.base, o.tip, options);
   }();
   if (!o.override_file.empty()) {
-    model.collision = robot::apply_collision_override(model.chain, model.collision, o.override_file);
+    model.collision = io::apply_collision_override(model.chain, model.collision, o.override_file);
   }
   return model;
 }

@@ -22,6 +22,7 @@
 #include "veer/sim/closed_loop.hpp"
 #include "veer/sim/default_scenario.hpp"
 #include "veer/sim/policy.hpp"
+#include "veer/sim/prepare_scenario.hpp"
 
 namespace veer::cli {
 namespace {
@@ -86,7 +87,7 @@ sim::Scenario load(const std::string& path, double duration) {
       path.empty() ? io::parse_scenario(sim::default_scenario_yaml(), std::string(sim::default_scenario_source()), ".")
                    : io::read_scenario_file(path);
   if (duration > 0.0) s.duration_s = duration;
-  return s;
+  return sim::prepare_scenario(std::move(s));
 }
 
 // A one-line progress bar on a terminal; nothing when stdout is a file or a pipe.
@@ -170,6 +171,14 @@ void print_table(const std::vector<sim::Report>& reports, bool timing) {
   }
 }
 
+// The suite report: its settings and one report_json() object per scenario, one per line.
+std::string suite_json(const std::string& suite, const sim::PolicyInfo& policy, const std::vector<std::string>& rows) {
+  std::string text = "{\n  \"avoidance\": " + nlohmann::json(policy.avoids).dump() +
+                     ",\n  \"policy\": " + nlohmann::json(policy.name).dump() + ",\n  \"scenarios\": [";
+  for (std::size_t i = 0; i < rows.size(); ++i) text += (i == 0 ? "\n    " : ",\n    ") + rows[i];
+  return text + "\n  ],\n  \"suite\": " + nlohmann::json(suite).dump() + "\n}\n";
+}
+
 void run_suite(const SimulateOptions& o, const sim::PolicyInfo& policy, Context& context) {
   if (!o.scenario.empty()) throw UsageError("--suite runs a directory; give no SCENARIO with it");
   if (!o.html.empty()) throw UsageError("--html writes one replay; it cannot be used with --suite");
@@ -184,21 +193,19 @@ void run_suite(const SimulateOptions& o, const sim::PolicyInfo& policy, Context&
   std::vector<sim::Scenario> scenarios;
   for (const auto& f : files) scenarios.push_back(load(f.string(), o.duration));  // all bad input before any run
   std::vector<sim::Report> reports;
-  nlohmann::json rows = nlohmann::json::array();
+  std::vector<std::string> rows;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const std::string label =
         "[" + std::to_string(i + 1) + "/" + std::to_string(scenarios.size()) + "] " + scenarios[i].name;
     sim::RunResult result = run_one(scenarios[i], policy, o, false, label);
-    rows.push_back(nlohmann::json::parse(sim::report_json(result.report, {.timing = !o.no_timing})));
+    rows.push_back(sim::report_json(result.report, {.timing = !o.no_timing}));
     reports.push_back(std::move(result.report));
   }
   std::cout << "suite " << o.suite << ", policy " << policy.name
             << (policy.avoids ? "" : " (NO AVOIDANCE: baseline that only follows the path)") << "\n";
   print_table(reports, !o.no_timing);
   if (!o.report.empty()) {
-    nlohmann::json suite{
-        {"suite", o.suite}, {"policy", policy.name}, {"avoidance", policy.avoids}, {"scenarios", rows}};
-    write_file(o.report, suite.dump(2) + "\n");
+    write_file(o.report, suite_json(o.suite, policy, rows));
     std::cout << "report: " << o.report << "\n";
   }
   if (policy.avoids && !std::all_of(reports.begin(), reports.end(), passed)) context.exit_code = kFailure;

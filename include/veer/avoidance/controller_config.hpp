@@ -5,7 +5,7 @@
 
 namespace veer::avoidance {
 
-/// Settings of the avoidance controller, read from one YAML block (parse_controller_config). Distances in
+/// Settings of the avoidance controller, read from one YAML block (io::parse_controller_config). Distances in
 /// metres are clearances between the arm's padded link shapes and the obstacle hulls grown by
 /// obstacle_margin_m. The defaults are documented in docs/avoidance.md and are what `veer simulate` uses.
 struct ControllerConfig {
@@ -74,11 +74,5 @@ struct ControllerConfig {
   /// not ordered stop < safe <= check and stop <= resume.
   void validate(const std::string& where) const;
 };
-
-/// Reads a controller block (YAML text; empty text = all defaults) over `defaults` (fields not given keep
-/// their value). Unknown fields, wrong types and out-of-range values throw veer::InputError naming `where`
-/// and the field, e.g. "crossing.yaml: controller: stop_distance: must be >= 0".
-[[nodiscard]] ControllerConfig parse_controller_config(const std::string& yaml_text, const std::string& where,
-                                                       const ControllerConfig& defaults = {});
 
 }  // namespace veer::avoidance

@@ -7,9 +7,13 @@
 
 namespace veer::sim {
 
-/// The controller's settings for a scenario: the defaults scaled to the scenario's safe distance (stop and
-/// resume distances in proportion, the check distance 0.2 m beyond it), its seed, then the scenario's
-/// `controller:` block over them. Throws veer::InputError naming the file and field on a bad block.
+/// The controller's defaults for a scenario: avoidance::ControllerConfig's scaled to the scenario's safe distance
+/// (stop and resume distances in proportion, the check distance 0.2 m beyond it), and its seed. A scenario file's
+/// `controller:` block is read over these.
+[[nodiscard]] avoidance::ControllerConfig scenario_controller_defaults(const Scenario& scenario);
+
+/// The controller's settings for a scenario: its `controller:` block (Scenario::controller), or else
+/// scenario_controller_defaults().
 [[nodiscard]] avoidance::ControllerConfig scenario_controller_config(const Scenario& scenario);
 
 /// veer's avoidance controller (avoidance::Controller) driven by the closed loop: each control step hands it the

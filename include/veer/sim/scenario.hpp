@@ -3,12 +3,15 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "veer/avoidance/controller_config.hpp"
 #include "veer/perception/camera_model.hpp"
 #include "veer/perception/obstacle_pipeline.hpp"
+#include "veer/planning/local_planner.hpp"
 #include "veer/robot/robot_model.hpp"
 #include "veer/sim/depth_camera_sim.hpp"
 #include "veer/sim/scene.hpp"
@@ -65,6 +68,14 @@ struct ScenarioExpectation {
   bool baseline_collides{true};
 };
 
+/// A scenario's request to plan its global path against its static shapes instead of the straight line
+/// (`plan:` in the file; see sim::prepare_scenario).
+struct GlobalPlanRequest {
+  planning::PlannerOptions options{planning::global_planner_options()};  ///< planner and budget
+  double clearance_m{0.02};                                              ///< kept from the static shapes, >= 0
+  std::uint32_t seed{1};                                                 ///< same seed, same path
+};
+
 /// A closed-loop simulation set-up, as read from a scenario file (io/scenario_file.hpp, format in
 /// data/scenarios/README.md): the robot, its global path, the world, the camera and the run's settings.
 /// Immutable description; SI units; the world frame is the robot's base frame.
@@ -93,11 +104,13 @@ struct Scenario {
   ProcessingDelay delay;          ///< see ProcessingDelay
   /// Perception settings; crop_W is the monitored workspace box (appear / clear latency refer to it).
   perception::PipelineParams perception;
-  /// The scenario's `controller:` block re-emitted as YAML text (empty when absent), for the avoidance
-  /// controller to parse; controller_where names it in messages ("FILE: controller").
-  std::string controller_yaml;
-  std::string controller_where;  ///< see controller_yaml
-  ScenarioExpectation expect;    ///< what the scenario is meant to show
+  /// The scenario's `controller:` block, read over scenario_controller_defaults() when the file was read; empty
+  /// when the file has none (then the controller gets those defaults).
+  std::optional<avoidance::ControllerConfig> controller;
+  /// The scenario's `plan:` block: the global path is still to be planned (sim::prepare_scenario) from the start
+  /// to the goal; empty once planned, or when the path is given.
+  std::optional<GlobalPlanRequest> plan;
+  ScenarioExpectation expect;  ///< what the scenario is meant to show
 
   /// The global path's goal configuration (the last waypoint).
   [[nodiscard]] const Eigen::VectorXd& goal() const { return waypoints.back(); }

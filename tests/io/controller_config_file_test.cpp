@@ -1,12 +1,14 @@
-#include "veer/avoidance/controller_config.hpp"
+#include "veer/io/controller_config_file.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "veer/error.hpp"
 
-namespace veer::avoidance {
+namespace veer::io {
 namespace {
+
+using avoidance::ControllerConfig;
 
 using ::testing::HasSubstr;
 
@@ -97,4 +99,4 @@ TEST(ControllerConfig, BadBlocksNameTheFileAndTheField) {
 }
 
 }  // namespace
-}  // namespace veer::avoidance
+}  // namespace veer::io

@@ -6,7 +6,7 @@
 
 #include "veer/robot/collision_model.hpp"
 
-namespace veer::robot {
+namespace veer::io {
 
 /// Applies a YAML override file to `model` (the collision model of `chain`) and returns the
 /// result. The file may set `padding` (m, every shape), and per link under `links: <name>:` a
@@ -16,11 +16,13 @@ namespace veer::robot {
 /// `from: [..]`, `to: [..]` (end points in the link frame) instead of `length` and a pose. See
 /// data/robots/baxter_override.yaml. Throws veer::InputError naming the file and field on unknown
 /// links or fields, wrong types, non-finite or non-positive sizes, negative padding.
-[[nodiscard]] CollisionModel apply_collision_override(const KinematicChain& chain, const CollisionModel& model,
-                                                      const std::filesystem::path& path);
+[[nodiscard]] robot::CollisionModel apply_collision_override(const robot::KinematicChain& chain,
+                                                             const robot::CollisionModel& model,
+                                                             const std::filesystem::path& path);
 
 /// As apply_collision_override, from YAML text; `where` names the source in error messages.
-[[nodiscard]] CollisionModel apply_collision_override_text(const KinematicChain& chain, const CollisionModel& model,
-                                                           std::string_view yaml, const std::string& where);
+[[nodiscard]] robot::CollisionModel apply_collision_override_text(const robot::KinematicChain& chain,
+                                                                  const robot::CollisionModel& model,
+                                                                  std::string_view yaml, const std::string& where);
 
-}  // namespace veer::robot
+}  // namespace veer::io

@@ -1,5 +1,5 @@
 // YAML overrides of link shapes and padding.
-#include "veer/robot/collision_override.hpp"
+#include "veer/io/collision_override_file.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -8,7 +8,10 @@
 #include "veer/error.hpp"
 #include "veer/robot/baxter.hpp"
 
-namespace veer::robot {
+namespace veer::io {
+using robot::baxter_arm;
+using robot::BaxterArm;
+using robot::ShapeSource;
 namespace {
 
 using ::testing::AllOf;
@@ -106,4 +109,4 @@ TEST(CollisionOverride, MissingFileIsAnError) {
 }
 
 }  // namespace
-}  // namespace veer::robot
+}  // namespace veer::io

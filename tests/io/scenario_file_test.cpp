@@ -98,7 +98,8 @@ TEST(ScenarioFile, ParsesTheExampleOfTheFormat) {
   // Defaults of the optional fields.
   EXPECT_DOUBLE_EQ(s.control_rate_hz, 100.0);
   EXPECT_EQ(s.delay.mode, sim::DelayMode::kNone);
-  EXPECT_TRUE(s.controller_yaml.empty());
+  EXPECT_FALSE(s.controller.has_value());
+  EXPECT_FALSE(s.plan.has_value());
   EXPECT_EQ(s.max_acceleration.size(), 7);
 }
 
@@ -107,7 +108,7 @@ TEST(ScenarioFile, ReadsOptionalFields) {
                                 "control_rate: 200\nsimulate_delay: 0.02\nmax_acceleration: 3.0\n"
                                 "workspace: {min: [-1, -1, -0.5], max: [1.5, 1.5, 1.2]}\n"
                                 "perception: {resolution: 0.03, min_cluster_voxels: 4}\n"
-                                "controller: {replan_time: 0.05, mode: fast}\n"
+                                "controller: {plan_budget: 0.05, evade: false}\n"
                                 "expect: {feasible: false, baseline_collides: false}\n"
                                 "description: a test\n");
   EXPECT_DOUBLE_EQ(s.control_rate_hz, 200.0);
@@ -117,8 +118,10 @@ TEST(ScenarioFile, ReadsOptionalFields) {
   EXPECT_EQ(s.perception.crop_W.max(), Eigen::Vector3d(1.5, 1.5, 1.2));
   EXPECT_DOUBLE_EQ(s.perception.resolution_m, 0.03);
   EXPECT_EQ(s.perception.min_cluster_voxels, 4);
-  EXPECT_NE(s.controller_yaml.find("replan_time: 0.05"), std::string::npos) << s.controller_yaml;
-  EXPECT_EQ(s.controller_where, "test.yaml: controller");
+  ASSERT_TRUE(s.controller.has_value());
+  EXPECT_EQ(s.controller->plan_budget_s, 0.05);
+  EXPECT_FALSE(s.controller->evade);
+  EXPECT_EQ(s.controller->safe_distance_m, s.safe_distance);
   EXPECT_FALSE(s.expect.feasible);
   EXPECT_FALSE(s.expect.baseline_collides);
   EXPECT_EQ(s.description, "a test");
