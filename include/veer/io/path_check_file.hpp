@@ -13,7 +13,7 @@
 
 namespace veer::io {
 
-/// A check-path scene as its file gives it (format in docs/cli.md, examples in data/check_path/): the robot, the
+/// A check-path scene as its file gives it (the commented examples in data/check_path/ are the format): the robot, the
 /// joint path and where on it the check starts, the obstacles (shapes and/or a point cloud, at a voxel
 /// resolution) and the check's settings. Building the obstacle set from it is the caller's.
 struct PathCheckScene {
