@@ -1,5 +1,3 @@
-find_package(yaml-cpp REQUIRED)
-
 veer_add_layer(avoidance
   SOURCES
     controller_config.cpp
@@ -13,5 +11,4 @@ veer_add_layer(avoidance
     rejoin.cpp
     evasion.cpp
     global_path.cpp
-  PUBLIC_DEPS veer::collision veer::planning veer::perception veer::robot veer::geometry
-  PRIVATE_DEPS yaml-cpp)
+  PUBLIC_DEPS veer::collision veer::planning veer::perception veer::robot veer::geometry)
