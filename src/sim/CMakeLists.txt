@@ -18,6 +18,12 @@ veer_add_layer(sim
     follow_path_policy.cpp
     avoidance_policy.cpp
     policy_registry.cpp
+    arm_executor.cpp
+    frame_scheduler.cpp
+    ground_truth_recorder.cpp
+    stage_statistics.cpp
+    report_header.cpp
+    replay_recorder.cpp
     closed_loop.cpp
     report.cpp
     replay.cpp

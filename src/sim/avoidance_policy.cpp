@@ -1,7 +1,6 @@
 // The avoidance controller as a closed-loop policy (`veer simulate --policy avoid`, the default).
 #include "veer/sim/avoidance_policy.hpp"
 
-#include <sstream>
 #include <vector>
 
 #include "veer/avoidance/controller.hpp"
@@ -9,20 +8,6 @@
 
 namespace veer::sim {
 namespace {
-
-Action action_of(avoidance::Action a) {
-  switch (a) {
-    case avoidance::Action::kFollow:
-      return Action::kFollow;
-    case avoidance::Action::kNewPath:
-      return Action::kNewPath;
-    case avoidance::Action::kScaleSpeed:
-      return Action::kScaleSpeed;
-    case avoidance::Action::kStop:
-      return Action::kStop;
-  }
-  return Action::kStop;
-}
 
 std::vector<geometry::PlacedShape> static_shapes(const Scenario& s) {
   std::vector<geometry::PlacedShape> shapes;
@@ -62,28 +47,9 @@ Decision AvoidancePolicy::step(const PolicyInput& input) {
   in.path_s = input.trajectory->path_state_at(input.t_s).s;
   in.obstacles = input.obstacles;
   in.new_frame = input.new_frame;
-  avoidance::Decision a = state_->controller.step(in);
-
-  Decision d;
-  d.action = action_of(a.action);
-  if (a.path) d.path = std::move(a.path);
-  d.speed_factor = a.speed_factor;
-  d.path_speed_scale = a.path_speed_scale;
-  std::ostringstream reason;
-  reason << avoidance::to_string(a.reason);
-  if (a.closest) {
-    reason.precision(3);
-    reason << ": link " << a.closest->link << " " << a.closest->distance << " m from obstacle " << a.closest->obstacle;
-    d.closest = ClosestPair{a.closest->p_arm_W, a.closest->p_obstacle_W, a.closest->distance, a.closest->shape,
-                            a.closest->obstacle};
-  }
-  d.reason = reason.str();
-  d.collision_predicted = a.predicted.has_value();
-  d.stages = {{"monitor", a.times.monitor_s},
-              {"path_check", a.times.path_check_s},
-              {"local_goal", a.times.local_goal_s},
-              {"replan", a.times.replan_s}};
-  return d;
+  return Decision(state_->controller.step(in));
 }
+
+bool AvoidancePolicy::reports_stage_times() const { return true; }
 
 }  // namespace veer::sim

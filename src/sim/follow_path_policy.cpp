@@ -3,10 +3,7 @@
 namespace veer::sim {
 
 Decision FollowPathPolicy::step(const PolicyInput& /*input*/) {
-  Decision d;
-  d.action = Action::kFollow;
-  d.reason = "no avoidance";
-  return d;
+  return Decision();  // follow at full speed
 }
 
 }  // namespace veer::sim

@@ -22,20 +22,6 @@ constexpr std::array kPolicies = {
 
 }  // namespace
 
-const char* action_name(Action action) {
-  switch (action) {
-    case Action::kFollow:
-      return "follow";
-    case Action::kNewPath:
-      return "replan";
-    case Action::kScaleSpeed:
-      return "slow";
-    case Action::kStop:
-      return "stop";
-  }
-  return "stop";
-}
-
 std::span<const PolicyInfo> policies() { return kPolicies; }
 
 const PolicyInfo* find_policy(std::string_view name) {

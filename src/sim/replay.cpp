@@ -64,6 +64,20 @@ json hull_json(const geometry::ConvexPolytope& hull) {
 
 }  // namespace
 
+const char* action_name(Action action) {
+  switch (action) {
+    case Action::kFollow:
+      return "follow";
+    case Action::kNewPath:
+      return "replan";
+    case Action::kScaleSpeed:
+      return "slow";
+    case Action::kStop:
+      return "stop";
+  }
+  return "stop";
+}
+
 std::string replay_json(const Scenario& scenario, const Report& report, std::span<const ReplayFrame> frames,
                         const ReportJsonOptions& options) {
   json summary = json::parse(report_json(report, options));

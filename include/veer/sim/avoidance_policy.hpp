@@ -13,8 +13,8 @@ namespace veer::sim {
 [[nodiscard]] avoidance::ControllerConfig scenario_controller_config(const Scenario& scenario);
 
 /// veer's avoidance controller (avoidance::Controller) driven by the closed loop: each control step hands it the
-/// newest obstacle set and the arm's state on the path being executed, and turns its decision into the
-/// simulator's. Registered as "avoid", the default policy.
+/// newest obstacle set and the arm's state on the path being executed, and returns its decision as it is.
+/// Registered as "avoid", the default policy.
 class AvoidancePolicy final : public Policy {
  public:
   /// Builds the controller for the scenario's robot, static scene and settings (scenario_controller_config).
@@ -23,9 +23,10 @@ class AvoidancePolicy final : public Policy {
   AvoidancePolicy(const AvoidancePolicy&) = delete;
   AvoidancePolicy& operator=(const AvoidancePolicy&) = delete;
 
-  /// The controller's decision for this step (its stages timed as "monitor", "path_check", "local_goal",
-  /// "replan").
+  /// The controller's decision for this step.
   Decision step(const PolicyInput& input) override;
+  /// True: the controller times its stages (monitor, path check, local goal, re-plan).
+  [[nodiscard]] bool reports_stage_times() const override;
 
  private:
   struct State;

@@ -9,7 +9,7 @@ namespace veer::sim {
 /// "no avoidance".
 class FollowPathPolicy final : public Policy {
  public:
-  /// Always kFollow, reason "no avoidance".
+  /// Always kFollow at full speed (a default Decision).
   Decision step(const PolicyInput& input) override;
 };
 

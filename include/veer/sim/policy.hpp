@@ -1,13 +1,11 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <memory>
-#include <optional>
 #include <span>
-#include <string>
 #include <string_view>
-#include <vector>
+#include <utility>
 
+#include "veer/avoidance/decision.hpp"
 #include "veer/perception/obstacle_set.hpp"
 #include "veer/planning/joint_path.hpp"
 #include "veer/planning/time_parameterization.hpp"
@@ -16,47 +14,28 @@ namespace veer::sim {
 
 struct Scenario;
 
-/// What a policy tells the simulated arm to do for the next control period.
-enum class Action {
-  kFollow,      ///< keep following the current path at the scenario's speed (also: resume after a slow-down or stop)
-  kNewPath,     ///< switch to Decision::path, which starts at the current configuration (a re-plan)
-  kScaleSpeed,  ///< keep following the current path at Decision::speed_factor times the scenario's speed
-  kStop,        ///< brake to rest on the current path at full deceleration and hold there
-};
+/// What a policy tells the simulated arm to do: the avoidance controller's actions, one definition for the
+/// controller and the simulator (follow, new path, scale speed, stop).
+using Action = avoidance::Action;
 
-/// The replay format's name of an action: "follow", "replan", "slow", "stop".
-[[nodiscard]] const char* action_name(Action action);
+/// The closest pair between the arm and the perceived obstacles, as a policy measured it: the controller's.
+using ClosestPair = avoidance::ClosestPair;
 
-/// The closest pair between the arm and the perceived obstacles, as a policy measured it (world frame, m).
-struct ClosestPair {
-  Eigen::Vector3d p_arm_W{Eigen::Vector3d::Zero()};       ///< point on the arm's (padded) link shape
-  Eigen::Vector3d p_obstacle_W{Eigen::Vector3d::Zero()};  ///< point on the obstacle hull
-  double distance{0.0};                                   ///< m, signed (< 0: overlap)
-  int link_shape{-1};  ///< index into the robot's CollisionModel::shapes, -1 when unknown
-  int obstacle{-1};    ///< index into ObstacleSet::obstacles, -1 when unknown
-};
-
-/// Compute time of one named stage of a decision (e.g. "monitor", "path_check", "replan").
-struct StageTime {
-  std::string name;     ///< stage name, snake_case; stages of the same name are summarised together
-  double seconds{0.0};  ///< wall-clock seconds
-};
-
-/// A policy's answer for one control step.
-struct Decision {
-  Action action{Action::kFollow};  ///< see Action
-  /// kNewPath: the path to follow from now on (global waypoints, rad). Its first waypoint must lie within
-  /// kPathStartTolerance (max-norm) of the current configuration, otherwise the simulator rejects the
-  /// decision and stops the arm (fail safe; counted as a rejected decision in the report).
-  std::optional<planning::JointPath> path;
-  double speed_factor{1.0};  ///< kScaleSpeed: fraction of the path's speed scale, in [0, 1]
-  /// kNewPath: > 0 follows the new path at this fraction of the joint velocity limits (at most 1) instead of the
-  /// scenario's speed_scale, until the next new path (e.g. a step aside as fast as the arm can go).
-  double path_speed_scale{0.0};
-  std::string reason;                  ///< short human-readable cause, e.g. "clear" or "forearm 0.07 m from obstacle 0"
-  std::optional<ClosestPair> closest;  ///< the policy's perceived closest pair, when it measured one
-  bool collision_predicted{false};     ///< a check of the path ahead found a collision
-  std::vector<StageTime> stages;       ///< the policy's own per-stage compute times
+/// A policy's answer for one control step: the avoidance controller's decision (the controller's adapter passes
+/// it through unchanged), defaulting to "follow the current path at full speed" so that another policy sets only
+/// what it changes. The simulator executes `action`, `path`, `speed_factor` and `path_speed_scale`; it counts
+/// `predicted` as a predicted collision, shows `closest` in the replay and, for a policy that
+/// reports_stage_times(), summarises `times`. A new path's first waypoint must lie within kPathStartTolerance
+/// (max-norm) of the current configuration, otherwise the simulator rejects the decision and stops the arm (fail
+/// safe; counted as a rejected decision in the report).
+struct Decision : avoidance::Decision {
+  Decision() {
+    action = Action::kFollow;
+    reason = avoidance::Reason::kClear;
+    speed_factor = 1.0;
+  }
+  /// The controller's decision as it is.
+  explicit Decision(avoidance::Decision decision) : avoidance::Decision(std::move(decision)) {}
 };
 
 /// Largest max-norm distance (rad) between a new path's first waypoint and the current configuration.
@@ -82,6 +61,9 @@ class Policy {
   virtual ~Policy() = default;
   /// The decision for this step. Must not throw: report trouble through the decision (e.g. kStop with a reason).
   virtual Decision step(const PolicyInput& input) = 0;
+  /// True when the decisions' `times` hold the policy's per-stage compute times (monitor, path check, local goal,
+  /// re-plan), which the report then summarises as "policy.<stage>"; false (the default) leaves them out.
+  [[nodiscard]] virtual bool reports_stage_times() const { return false; }
 };
 
 /// A policy the simulator (and `veer simulate --policy NAME`) can build.
@@ -98,8 +80,7 @@ struct PolicyInfo {
 ///
 /// Plugging in the avoidance controller: write an adapter `class AvoidancePolicy : public Policy` in
 /// src/sim/ (e.g. avoidance_policy.cpp) whose step() hands input.obstacles and the robot state to
-/// avoidance::Controller::step() and translates its decision (follow / new path / scale speed / stop, the
-/// reason, closest pair, predicted collision and per-stage timings) into a Decision; then add its entry, with
+/// avoidance::Controller::step() and returns its decision as a Decision; then add its entry, with
 /// avoids = true, to the table in src/sim/policy_registry.cpp. It becomes default_policy() automatically.
 [[nodiscard]] std::span<const PolicyInfo> policies();
 

@@ -27,6 +27,10 @@ struct ReplayFrame {
   double cycle_ms{0.0};              ///< that cycle's compute time, ms (pipeline + policy)
 };
 
+/// The replay format's name of an action (docs/replay-format.md, `frames[].decision`): "follow", "replan",
+/// "slow", "stop". The one name table of the actions for files; the viewer reads these names.
+[[nodiscard]] const char* action_name(Action action);
+
 /// The run as a replay (docs/replay-format.md, "veer-replay" version 1): scenario name, the report as summary,
 /// safe distance, static shapes, camera and the frames. `options.timing = false` writes no cycle times.
 [[nodiscard]] std::string replay_json(const Scenario& scenario, const Report& report,
