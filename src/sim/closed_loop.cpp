@@ -1,5 +1,12 @@
-// The closed loop: each control step drives the stages in order (arm executor, ground truth, camera, the cycle of
-// pipeline and policy) and the run's report is assembled from them at the end.
+// The closed loop: each control step drives the stages in order and the run's report is assembled from them at
+// the end. One file per stage:
+//   arm_executor           the arm's motion under the decisions (follow, scale speed, stop, new path)
+//   ground_truth_recorder  true clearance, collisions, goal, appear / clear latency
+//   frame_scheduler        when the camera renders a frame, and the newest one waiting for the pipeline
+//   (perception)           ObstaclePipeline::process on the waiting frame, then the policy's step
+//   stage_statistics       compute times in fixed slots per stage
+//   replay_recorder        the replay frames
+//   report_header          what ran, before the first step
 #include "veer/sim/closed_loop.hpp"
 
 #include <algorithm>

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "support/test_data.hpp"
 #include "veer/io/scenario_file.hpp"
@@ -157,6 +159,51 @@ TEST(ClosedLoop, FollowsANewPathAndRefusesOneThatDoesNotStartAtTheArm) {
   EXPECT_GT(w.report.time_stopped_s, 0.0);
   // ... until the policy says follow again (its next step), when the arm resumes.
   EXPECT_TRUE(w.report.reached_goal);
+}
+
+// A scripted policy that follows and reports fixed stage times of its own.
+class TimedFollow final : public Policy {
+ public:
+  Decision step(const PolicyInput& /*in*/) override {
+    Decision d;
+    d.times.monitor_s = 0.001;
+    return d;
+  }
+  [[nodiscard]] bool reports_stage_times() const override { return true; }
+};
+
+std::vector<std::string> stage_names(const Report& r) {
+  std::vector<std::string> names;
+  for (const auto& s : r.stages) names.push_back(s.name);
+  return names;
+}
+
+TEST(ClosedLoop, SummarisesThePolicysOwnStagesOnlyWhenItReportsThem) {
+  const Scenario s = crossing(0.5);
+  const std::vector<std::string> pipeline = {"perception.cluster",        "perception.filter", "perception.hull",
+                                             "perception.inner_deletion", "perception.total",  "perception.voxelize"};
+  const RunResult baseline_run = run_closed_loop(s, baseline(), quick());
+  std::vector<std::string> expected = pipeline;
+  expected.push_back("policy.step");
+  EXPECT_EQ(stage_names(baseline_run.report), expected);
+  EXPECT_EQ(baseline_run.report.stages.back().ms.samples, baseline_run.report.frames);
+
+  TimedFollow timed;
+  const RunResult r = run_closed_loop(s, timed, baseline(), quick());
+  expected = pipeline;
+  for (const char* name :
+       {"policy.local_goal", "policy.monitor", "policy.path_check", "policy.replan", "policy.step"}) {
+    expected.push_back(name);
+  }
+  ASSERT_EQ(stage_names(r.report), expected);
+  // The policy's own stages are sampled every control step (0.5 s at 100 Hz, both ends), its step per frame.
+  const StageStats& monitor = r.report.stages[7];
+  EXPECT_EQ(monitor.ms.samples, 51);
+  EXPECT_DOUBLE_EQ(monitor.ms.median, 1.0);
+  EXPECT_EQ(r.report.stages.back().ms.samples, r.report.frames);
+  // Same run otherwise: the ground truth and frames agree with the baseline's.
+  const ReportJsonOptions no_timing{.timing = false};
+  EXPECT_EQ(report_json(baseline_run.report, no_timing), report_json(r.report, no_timing));
 }
 
 // A scene whose obstacle jumps into the workspace at 0.5 s and out again at 1.5 s, away from the arm.
