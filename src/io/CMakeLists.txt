@@ -5,6 +5,8 @@ veer_add_layer(io
   SOURCES
     lzf.cpp
     point_cloud_file.cpp
+    pcd_file.cpp
+    ply_file.cpp
     depth_png.cpp
     fields.cpp
     builtin_robot.cpp
