@@ -232,10 +232,11 @@ const MonitorResult& DistanceMonitor::measure(const robot::LinkPoses& poses, con
   r.pairs = pairs;
   std::fill(link_distance_.begin(), link_distance_.end(), kInf);
   geometry::DistanceOptions gjk = options_.gjk;
+  const std::vector<robot::LinkShape>& shapes = robot_->collision().shapes;
   for (const auto& entry : order_) {
     const int s = entry.shape;
     const int o = entry.obstacle;
-    const int link = robot_->collision().shapes[s].link;
+    const int link = shapes[s].link;
     double& link_best = link_distance_[link];
     const double to_beat = request.per_link ? link_best : r.distance;
     // Sorted: in the overall mode no later pair can beat the best either.
@@ -254,8 +255,8 @@ const MonitorResult& DistanceMonitor::measure(const robot::LinkPoses& poses, con
       gjk.cutoff = cutoff;
       Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
       X_WB.translation() = shift_of(o);
-      d = detail::link_hull_distance(robot_->collision().shapes[s], X_WS_[s], set_->obstacles[o].hull_W, hull_margin,
-                                     X_WB, gjk, caches_[static_cast<std::size_t>(s) * cache_stride_ + o]);
+      d = detail::link_hull_distance(shapes[s], X_WS_[s], set_->obstacles[o].hull_W, hull_margin, X_WB, gjk,
+                                     caches_[static_cast<std::size_t>(s) * cache_stride_ + o]);
       ran = true;
       ++r.narrow_phase;
       r.gjk_iterations += d.iterations + d.penetration_iterations;
