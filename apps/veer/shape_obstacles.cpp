@@ -1,11 +1,12 @@
 #include "shape_obstacles.hpp"
 
 #include <cmath>
-#include <span>
+#include <vector>
 
 #include "veer/error.hpp"
 #include "veer/geometry/point_containment.hpp"
-#include "veer/perception/voxel_hull.hpp"
+#include "veer/perception/voxel_key.hpp"
+#include "veer/perception/voxel_obstacles.hpp"
 
 namespace veer::cli {
 namespace {
@@ -27,32 +28,20 @@ void add_shape_obstacle(const geometry::PlacedShape& shape, const std::string& w
                      " m (make the resolution coarser)");
   }
   const double half_diagonal = 0.5 * std::sqrt(3.0) * r;
-  const int first = static_cast<int>(set.voxels.size());
+  std::vector<perception::VoxelKey> keys;
   for (long x = static_cast<long>(std::floor(lo.x())); x <= static_cast<long>(std::floor(hi.x())); ++x)
     for (long y = static_cast<long>(std::floor(lo.y())); y <= static_cast<long>(std::floor(hi.y())); ++y)
       for (long z = static_cast<long>(std::floor(lo.z())); z <= static_cast<long>(std::floor(hi.z())); ++z) {
         const Eigen::Vector3d centre((x + 0.5) * r, (y + 0.5) * r, (z + 0.5) * r);
         if (!geometry::contains_point(shape, centre, half_diagonal)) continue;
-        const long k[3] = {x + perception::kVoxelKeyOffset, y + perception::kVoxelKeyOffset,
-                           z + perception::kVoxelKeyOffset};
-        for (long v : k) {
-          if (v < 0 || v >= 2 * perception::kVoxelKeyOffset) throw InputError(where + ": outside the voxel key range");
+        perception::VoxelKey key;
+        if (!perception::voxel_key(centre.cast<float>(), 1.0 / r, key)) {
+          throw InputError(where + ": outside the voxel key range");
         }
-        set.voxels.push_back(
-            {static_cast<std::uint16_t>(k[0]), static_cast<std::uint16_t>(k[1]), static_cast<std::uint16_t>(k[2])});
+        keys.push_back(key);
       }
-  const int count = static_cast<int>(set.voxels.size()) - first;
-  if (count == 0) throw InputError(where + ": covers no voxel");
-  const std::span<const perception::VoxelKey> keys(set.voxels.data() + first, count);
-  Eigen::AlignedBox3d box;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (const auto& key : keys) {
-    const Eigen::Vector3d p = perception::voxel_centre(key, r);
-    sum += p;
-    box.extend(p - Eigen::Vector3d::Constant(0.5 * r));
-    box.extend(p + Eigen::Vector3d::Constant(0.5 * r));
-  }
-  set.obstacles.push_back({perception::voxel_hull(keys, r), sum / count, box, count, count, first});
+  if (keys.empty()) throw InputError(where + ": covers no voxel");
+  perception::add_voxel_obstacle(keys, set);
 }
 
 }  // namespace veer::cli

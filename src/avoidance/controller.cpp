@@ -56,6 +56,7 @@ bool usable(const perception::ObstacleSet& set) {
 // checked against it or, when obstacles move, against where they may be within the prediction horizon.
 void take_frame(ControllerContext& c, ControllerMemory& m, const perception::ObstacleSet& set) {
   m.seen = &set;
+  m.seen_frame = set.frame_id();
   c.monitor.set_obstacles(set);
   m.plan_failed = false;
   m.ahead = m.seen;
@@ -95,7 +96,11 @@ Decision decide(ControllerContext& c, ControllerMemory& m, const ControllerInput
     c.monitor.clear_obstacles();
     return stop(std::move(d), Reason::kNoObstacleData);
   }
-  if (in.new_frame || in.obstacles != m.seen) take_frame(c, m, *in.obstacles);
+  // A frame is new when the caller says so, when it is another frame (its id) or lives elsewhere (re-taking a
+  // frame only repeats work; missing one would keep measuring a stale set).
+  if (in.new_frame || in.obstacles != m.seen || in.obstacles->frame_id() != m.seen_frame) {
+    take_frame(c, m, *in.obstacles);
+  }
   if (!usable(*m.seen)) return stop(std::move(d), Reason::kUnusableFrame);
   if (!(in.t_s - m.seen->timestamp_s <= config.stale_timeout_s)) return stop(std::move(d), Reason::kStaleData);
 

@@ -2,6 +2,7 @@
 // remembers between steps (ControllerMemory), plus the stage functions each step runs.
 #pragma once
 
+#include <cstdint>
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstddef>
@@ -69,6 +70,7 @@ struct ControllerContext {
 struct ControllerMemory {
   // The newest frame.
   const perception::ObstacleSet* seen{nullptr};   ///< the newest set (measured by the monitor)
+  std::uint64_t seen_frame{0};                    ///< its frame_id() when it was taken
   ObstacleTracker tracker;                        ///< obstacle velocities from frame to frame
   perception::ObstacleSet swept;                  ///< `seen` swept along the obstacles' motion
   const perception::ObstacleSet* ahead{nullptr};  ///< what the path ahead is checked against: seen or &swept
@@ -80,7 +82,7 @@ struct ControllerMemory {
   std::vector<Eigen::VectorXd> issued;  ///< waypoints of the last path this controller issued
   /// A failed re-plan is not retried until a new frame arrives or the arm is on another path.
   bool plan_failed{false};
-  const planning::JointPath* failed_path{nullptr};  ///< the path whose re-plan failed
+  std::uint64_t failed_path{0};  ///< id() of the path whose re-plan failed
   std::size_t faults_caught{0};                     ///< times the step's last-resort catch fired
 };
 

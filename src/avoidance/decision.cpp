@@ -7,9 +7,9 @@ const char* to_string(Action action) {
     case Action::kFollow:
       return "follow";
     case Action::kNewPath:
-      return "new_path";
+      return "replan";
     case Action::kScaleSpeed:
-      return "scale_speed";
+      return "slow";
     case Action::kStop:
       return "stop";
   }

@@ -43,7 +43,7 @@ Decision replan(ControllerContext& c, ControllerMemory& m, const ControllerInput
   if (goal.status != planning::LocalGoalStatus::kFound && goal.status != planning::LocalGoalStatus::kGoal) {
     return stop(std::move(d), Reason::kLocalGoalBlocked);
   }
-  if (m.plan_failed && m.failed_path == in.path) return stop(std::move(d), Reason::kNoLocalPath);
+  if (m.plan_failed && m.failed_path == in.path->id()) return stop(std::move(d), Reason::kNoLocalPath);
 
   // Stage 3b: a local path from here to the local goal, every edge proven by the DCD, spliced into the path.
   const double t_plan = c.clock();
@@ -75,7 +75,7 @@ Decision replan(ControllerContext& c, ControllerMemory& m, const ControllerInput
   d.times.replan_s = c.elapsed_since(t_plan);
   m.plan_failed = !spliced;
   if (!spliced) {
-    m.failed_path = in.path;
+    m.failed_path = in.path->id();
     return stop(std::move(d), Reason::kNoLocalPath);
   }
   return d;

@@ -2,6 +2,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <atomic>
 #include <chrono>
 
 #include "veer/perception/voxel_octree.hpp"
@@ -22,7 +23,14 @@ const char* frame_status_name(FrameStatus status) {
   return "?";
 }
 
-ObstacleSet::ObstacleSet() = default;
+namespace {
+std::uint64_t next_frame_id() {
+  static std::atomic<std::uint64_t> last{0};
+  return ++last;
+}
+}  // namespace
+
+ObstacleSet::ObstacleSet() : frame_id_(next_frame_id()) {}
 ObstacleSet::~ObstacleSet() = default;
 ObstacleSet::ObstacleSet(ObstacleSet&&) noexcept = default;
 ObstacleSet& ObstacleSet::operator=(ObstacleSet&&) noexcept = default;
@@ -37,6 +45,7 @@ std::shared_ptr<const octomap::OcTree> ObstacleSet::octree() const {
 }
 
 void ObstacleSet::invalidate_octree() {
+  frame_id_ = next_frame_id();
   octree_.reset();
   octree_build_s_ = 0.0;
 }

@@ -26,7 +26,14 @@ double closest_parameter(const Eigen::VectorXd& a, const Eigen::VectorXd& b, con
 
 }  // namespace
 
-JointPath::JointPath(std::vector<Eigen::VectorXd> waypoints) : waypoints_(std::move(waypoints)) {
+namespace {
+std::uint64_t next_path_id() {
+  static std::atomic<std::uint64_t> last{0};
+  return ++last;
+}
+}  // namespace
+
+JointPath::JointPath(std::vector<Eigen::VectorXd> waypoints) : id_(next_path_id()), waypoints_(std::move(waypoints)) {
   if (waypoints_.empty()) throw InputError("joint path: no waypoints");
   const Eigen::Index n = waypoints_.front().size();
   if (n == 0) throw InputError("joint path: waypoint 0 has no joints");

@@ -64,19 +64,7 @@ json hull_json(const geometry::ConvexPolytope& hull) {
 
 }  // namespace
 
-const char* action_name(Action action) {
-  switch (action) {
-    case Action::kFollow:
-      return "follow";
-    case Action::kNewPath:
-      return "replan";
-    case Action::kScaleSpeed:
-      return "slow";
-    case Action::kStop:
-      return "stop";
-  }
-  return "stop";
-}
+const char* action_name(Action action) { return avoidance::to_string(action); }
 
 std::string replay_json(const Scenario& scenario, const Report& report, std::span<const ReplayFrame> frames,
                         const ReportJsonOptions& options) {

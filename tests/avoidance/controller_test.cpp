@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "support/dense_truth.hpp"
@@ -92,6 +93,27 @@ TEST(Controller, FollowsWhenNothingIsNear) {
   EXPECT_FALSE(d.path_checked);
   ASSERT_TRUE(d.closest.has_value());
   EXPECT_GT(d.closest->distance, c.config().check_distance_m);
+}
+
+TEST(Controller, AnotherFrameAtTheSameAddressIsTakenWithoutTheNewFrameFlag) {
+  Fixture f;
+  const test::VoxelBox far = test::voxel_box(Vector3d(2.0, 2.0, 2.0), Vector3d(2.1, 2.1, 2.1), kResolution);
+  const test::VoxelBox on_hand = f.cube_at(0.3, 0.06);
+  std::optional<perception::ObstacleSet> storage(test::make_obstacles(std::span(&far, 1), kResolution));
+  const perception::ObstacleSet* address = &*storage;
+  Controller c(f.robot, {}, test_config());
+  Step first(f.path, 0.3, address);
+  EXPECT_EQ(c.step(first.input).reason, Reason::kClear);
+  // A new frame is written where the old one lived; the caller does not say it is new.
+  storage.reset();
+  storage.emplace(test::make_obstacles(std::span(&on_hand, 1), kResolution));
+  ASSERT_EQ(&*storage, address);
+  Step second(f.path, 0.3, address);
+  second.input.new_frame = false;
+  const Decision d = c.step(second.input);
+  EXPECT_NE(d.reason, Reason::kClear) << "the controller kept measuring the frame that was replaced";
+  ASSERT_TRUE(d.closest.has_value());
+  EXPECT_LT(d.closest->distance, c.config().safe_distance_m);
 }
 
 TEST(Controller, ObstacleBehindTheArmOnlySlowsItDown) {

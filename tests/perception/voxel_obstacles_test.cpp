@@ -21,6 +21,20 @@ void expect_same_polytope(const geometry::ConvexPolytope& a, const geometry::Con
   for (std::size_t i = 0; i < a.triangles().size(); ++i) EXPECT_EQ(a.triangles()[i], b.triangles()[i]) << i;
 }
 
+TEST(ObstacleSet, EverySetAndEveryRewriteHasItsOwnFrameIdAndAMoveKeepsIt) {
+  ObstacleSet a;
+  ObstacleSet b;
+  EXPECT_NE(a.frame_id(), b.frame_id());
+  const auto before = a.frame_id();
+  a.resolution_m = 0.02;
+  const VoxelKey key{kVoxelKeyOffset, kVoxelKeyOffset, kVoxelKeyOffset};
+  add_voxel_obstacle(std::span(&key, 1), a);
+  EXPECT_NE(a.frame_id(), before) << "writing a new frame gives a new id";
+  const auto written = a.frame_id();
+  const ObstacleSet moved = std::move(a);
+  EXPECT_EQ(moved.frame_id(), written);
+}
+
 TEST(VoxelObstacles, GiveThePipelinesObstaclesForThePipelinesClusters) {
   const auto scene = test::make_scene(test::Body::kTwoArms);
   const CameraModel camera = CameraModel::kinect_v2();

@@ -32,6 +32,15 @@ JointPath random_path(std::mt19937& rng, int dimension, int waypoints) {
   return JointPath(w);
 }
 
+TEST(JointPath, EveryConstructedPathHasItsOwnIdAndACopyKeepsIt) {
+  const JointPath a({v2(0, 0), v2(1, 0)});
+  const JointPath b({v2(0, 0), v2(1, 0)});  // the same waypoints, another path
+  const JointPath copy = a;
+  EXPECT_NE(a.id(), b.id());
+  EXPECT_EQ(copy.id(), a.id());
+  EXPECT_NE(a.sub_path(a.position_at(0.5)).id(), a.id());
+}
+
 TEST(JointPath, RejectsEmptyMismatchedAndNonFiniteWaypoints) {
   EXPECT_THROW(JointPath({}), InputError);
   EXPECT_THROW(JointPath({Eigen::VectorXd()}), InputError);

@@ -23,8 +23,8 @@ struct ControllerInput {
   const planning::JointPath* path{nullptr};
   /// Arc length (rad) of the arm along `path`, from its executor; NaN: the point of `path` nearest to q.
   double path_s{0.0};
-  /// The newest obstacle set (nullptr before the first frame). When the same object is refilled frame after
-  /// frame, set new_frame on the first step after each refill.
+  /// The newest obstacle set (nullptr before the first frame). Frames are told apart by ObstacleSet::frame_id(),
+  /// which every writer of a new frame renews; a set refilled by hand (fields written directly) needs new_frame.
   const perception::ObstacleSet* obstacles{nullptr};
   bool new_frame{false};  ///< `obstacles` holds a frame no earlier step has seen
 };

@@ -17,7 +17,7 @@ enum class Action {
   kStop,        ///< protective stop: brake to rest on the path at full deceleration and hold
 };
 
-/// Name of an action: "follow", "new_path", "scale_speed", "stop".
+/// Name of an action as reports and the replay write it: "follow", "replan", "slow", "stop".
 [[nodiscard]] const char* to_string(Action action);
 
 /// Why the controller decided what it did. Every reason after kEvading leads to a stop.

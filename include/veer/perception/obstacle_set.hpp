@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
@@ -95,10 +96,15 @@ class ObstacleSet {
   [[nodiscard]] std::shared_ptr<const octomap::OcTree> octree() const;
   /// Seconds the last octree() build took (0 when not built for this frame).
   [[nodiscard]] double octree_build_s() const { return octree_build_s_; }
-  /// Drops the cached octree; called by the pipeline whenever it writes a new frame.
+  /// Drops the cached octree and gives the set a new frame_id(); called by every writer of a new frame
+  /// (the pipeline, add_voxel_obstacle, the obstacle sweep).
   void invalidate_octree();
+  /// Identifies the frame the set holds: unique in the process, new for every constructed set and after every
+  /// invalidate_octree(); kept by a move. The controller tells frames apart by it, not by the set's address.
+  [[nodiscard]] std::uint64_t frame_id() const { return frame_id_; }
 
  private:
+  std::uint64_t frame_id_;
   mutable std::shared_ptr<const octomap::OcTree> octree_;
   mutable double octree_build_s_{0.0};
 };

@@ -22,6 +22,9 @@ class JointPath {
   /// the waypoint and the joint).
   explicit JointPath(std::vector<Eigen::VectorXd> waypoints);
 
+  /// Identifies the path: unique in the process for every constructed path, kept by copies (same waypoints).
+  /// The controller tells paths apart by it, not by their address.
+  [[nodiscard]] std::uint64_t id() const { return id_; }
   /// Number of joints.
   [[nodiscard]] int dimension() const { return static_cast<int>(waypoints_.front().size()); }
   /// Number of waypoints, >= 1.
@@ -82,6 +85,7 @@ class JointPath {
  private:
   void check(const PathPosition& position) const;
 
+  std::uint64_t id_;
   std::vector<Eigen::VectorXd> waypoints_;
   std::vector<double> cumulative_;  // arc length at each waypoint
 };

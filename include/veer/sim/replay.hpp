@@ -28,7 +28,7 @@ struct ReplayFrame {
 };
 
 /// The replay format's name of an action (docs/replay-format.md, `frames[].decision`): "follow", "replan",
-/// "slow", "stop". The one name table of the actions for files; the viewer reads these names.
+/// "slow", "stop": avoidance::to_string, the one name table of the actions; the viewer reads these names.
 [[nodiscard]] const char* action_name(Action action);
 
 /// The run as a replay (docs/replay-format.md, "veer-replay" version 1): scenario name, the report as summary,
