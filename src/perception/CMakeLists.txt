@@ -4,13 +4,21 @@ find_package(octomap REQUIRED)
 veer_add_layer(perception
   SOURCES
     camera_model.cpp
+    cluster_deletion.cpp
     convex_hull.cpp
+    depth_projection.cpp
     inner_voxel_deletion.cpp
+    known_pixel_table.cpp
     lattice_hull.cpp
+    obstacle_clusters.cpp
+    obstacle_pipeline.cpp
+    obstacle_set.cpp
+    pipeline_params.cpp
+    shape_filter.cpp
+    static_background.cpp
     voxel_clustering.cpp
     voxel_hull.cpp
     voxel_octree.cpp
-    obstacle_set.cpp
-    obstacle_pipeline.cpp
+    voxeliser.cpp
   PUBLIC_DEPS veer::geometry
   PRIVATE_DEPS Qhull::qhull_r octomap)

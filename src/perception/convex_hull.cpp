@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -128,15 +129,19 @@ class QhullRun {
 
 }  // namespace
 
-ConvexPolytope detail::solid_hull(std::span<const Eigen::Vector3d> points, double scale) {
+std::optional<ConvexPolytope> detail::try_solid_hull(std::span<const Eigen::Vector3d> points, double scale,
+                                                     std::string* error) {
   std::vector<coordT> coords;
   coords.reserve(3 * points.size());
   for (const auto& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
   QhullRun run;
   if (const int code = run.run(coords); code != 0) {
-    std::string text = run.error_text();
-    text = text.substr(0, text.find('\n'));
-    throw InputError("convex hull: Qhull failed (code " + std::to_string(code) + "): " + text);
+    if (error != nullptr) {
+      std::string text = run.error_text();
+      text = text.substr(0, text.find('\n'));
+      *error = "convex hull: Qhull failed (code " + std::to_string(code) + "): " + text;
+    }
+    return std::nullopt;
   }
   qhT* qh = run.qh();
   std::vector<int> compact(points.size(), -1);
@@ -165,6 +170,12 @@ ConvexPolytope detail::solid_hull(std::span<const Eigen::Vector3d> points, doubl
     triangles.push_back(t);
   }
   return ConvexPolytope(std::move(vertices), std::move(triangles));
+}
+
+ConvexPolytope detail::solid_hull(std::span<const Eigen::Vector3d> points, double scale) {
+  std::string error;
+  if (auto hull = try_solid_hull(points, scale, &error)) return std::move(*hull);
+  throw InputError(error);
 }
 
 geometry::ConvexPolytope convex_hull(std::span<const Eigen::Vector3d> points) {

@@ -4,6 +4,8 @@
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -240,9 +242,12 @@ int voxel_hull_candidates(std::span<const VoxelKey> voxels, std::vector<Eigen::V
   return detail::voxel_hull_candidates(voxels, corners, detail::CandidateSearch::kAuto);
 }
 
-geometry::ConvexPolytope voxel_hull(std::span<const VoxelKey> voxels, double resolution, int* hull_points,
-                                    HullMethod method) {
-  if (voxels.empty()) throw InputError("voxel hull: no voxels");
+namespace {
+
+// voxel_hull() of non-empty `voxels`, without the throw: nothing when QuickHull fails, with its
+// message in `error` when given.
+std::optional<geometry::ConvexPolytope> hull_of_voxels(std::span<const VoxelKey> voxels, double resolution,
+                                                       int* hull_points, HullMethod method, std::string* error) {
   std::vector<Eigen::Vector3d> corners;
   voxel_hull_candidates(voxels, corners);
   if (hull_points != nullptr) *hull_points = static_cast<int>(corners.size());
@@ -250,14 +255,48 @@ geometry::ConvexPolytope voxel_hull(std::span<const VoxelKey> voxels, double res
   // this input (its many coplanar points cost Qhull facet merging) and with the same vertices.
   // The candidates hold every vertex of a solid (at least one whole cube), so they span 3-D; Qhull
   // stays as the fallback should the exact construction ever report an inconsistency.
-  if (method == HullMethod::kQhull) return detail::solid_hull(corners, resolution);
+  if (method == HullMethod::kQhull) return detail::try_solid_hull(corners, resolution, error);
   std::vector<std::array<int, 3>> lattice;
   lattice.reserve(corners.size());
   for (const Eigen::Vector3d& c : corners) {
     lattice.push_back({static_cast<int>(c.x()), static_cast<int>(c.y()), static_cast<int>(c.z())});
   }
-  if (auto hull = detail::lattice_hull(lattice, resolution)) return std::move(*hull);
-  return detail::solid_hull(corners, resolution);
+  if (auto hull = detail::lattice_hull(lattice, resolution)) return hull;
+  return detail::try_solid_hull(corners, resolution, error);
+}
+
+}  // namespace
+
+geometry::ConvexPolytope voxel_hull(std::span<const VoxelKey> voxels, double resolution, int* hull_points,
+                                    HullMethod method) {
+  if (voxels.empty()) throw InputError("voxel hull: no voxels");
+  std::string error;
+  if (auto hull = hull_of_voxels(voxels, resolution, hull_points, method, &error)) return std::move(*hull);
+  throw InputError(error);
+}
+
+std::optional<geometry::ConvexPolytope> try_voxel_hull(std::span<const VoxelKey> voxels, double resolution,
+                                                       HullMethod method) {
+  if (voxels.empty()) return std::nullopt;
+  return hull_of_voxels(voxels, resolution, nullptr, method, nullptr);
+}
+
+geometry::ConvexPolytope box_hull(const Eigen::AlignedBox3d& box) {
+  std::vector<Eigen::Vector3d> v;
+  for (int k = 0; k < 8; ++k) v.push_back(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
+  // Corner k has bit 0 = max x, bit 1 = max y, bit 2 = max z; faces outward, counter-clockwise.
+  return geometry::ConvexPolytope(std::move(v), {{0, 2, 1},
+                                                 {1, 2, 3},
+                                                 {4, 5, 6},
+                                                 {5, 7, 6},
+                                                 {0, 1, 4},
+                                                 {1, 5, 4},
+                                                 {2, 6, 3},
+                                                 {3, 6, 7},
+                                                 {0, 4, 2},
+                                                 {2, 4, 6},
+                                                 {1, 3, 5},
+                                                 {3, 7, 5}});
 }
 
 }  // namespace veer::perception

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <Eigen/Geometry>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -24,6 +26,15 @@ enum class HullMethod {
 
 [[nodiscard]] geometry::ConvexPolytope voxel_hull(std::span<const VoxelKey> voxels, double resolution,
                                                   int* hull_points = nullptr, HullMethod method = HullMethod::kExact);
+
+/// voxel_hull() for the per-frame path: never throws. Nothing when `voxels` is empty or QuickHull
+/// fails (then box_hull() of the voxels' bounding box is the conservative stand-in).
+[[nodiscard]] std::optional<geometry::ConvexPolytope> try_voxel_hull(std::span<const VoxelKey> voxels,
+                                                                     double resolution,
+                                                                     HullMethod method = HullMethod::kExact);
+
+/// The box `box` (world frame) as a closed polytope: 8 corners, 12 outward triangles.
+[[nodiscard]] geometry::ConvexPolytope box_hull(const Eigen::AlignedBox3d& box);
 
 /// The voxel corners (voxel units: the cube of key k spans [k - 32768, k - 32767] per axis) that
 /// can be vertices of the hull of all cube corners, into `corners` (cleared first; unique, sorted

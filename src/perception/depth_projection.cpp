@@ -1,0 +1,26 @@
+#include "veer/perception/depth_projection.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "veer/error.hpp"
+
+namespace veer::perception {
+
+bool projectable(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC) {
+  return image.width == camera.width && image.height == camera.height && image.width > 0 && image.height > 0 &&
+         image.pixels.size() == static_cast<std::size_t>(image.width) * image.height && image.metres_per_unit > 0.0 &&
+         std::isfinite(image.metres_per_unit) && X_WC.matrix().allFinite();
+}
+
+void require_projectable(const DepthImage& image, const CameraModel& camera, const std::string& where) {
+  camera.validate(where);
+  if (image.width != camera.width || image.height != camera.height ||
+      image.pixels.size() != static_cast<std::size_t>(image.width) * image.height) {
+    throw InputError(where + ": depth image is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                     ", camera is " + std::to_string(camera.width) + "x" + std::to_string(camera.height));
+  }
+  if (!(image.metres_per_unit > 0.0)) throw InputError(where + ": depth scale must be positive");
+}
+
+}  // namespace veer::perception
