@@ -8,13 +8,20 @@ veer_target_defaults(veer_perception_test_support)
 veer_add_test(perception_test
   SOURCES
     camera_model_test.cpp
+    cluster_deletion_test.cpp
     convex_hull_test.cpp
+    depth_projection_test.cpp
     inner_voxel_deletion_test.cpp
+    known_pixel_table_test.cpp
     lattice_hull_test.cpp
+    obstacle_clusters_test.cpp
+    obstacle_pipeline_test.cpp
+    shape_filter_test.cpp
+    static_background_test.cpp
     voxel_clustering_test.cpp
     voxel_hull_test.cpp
     voxel_octree_test.cpp
-    obstacle_pipeline_test.cpp
+    voxeliser_test.cpp
   # veer::io reads the real clouds (tests may use any layer).
   DEPS veer::perception veer::io veer_perception_test_support octomap)
 # The exact lattice hull is internal (src/perception/lattice_hull.hpp); tested directly.

@@ -185,5 +185,41 @@ TEST(VoxelHull, DegenerateClustersGiveTheirBoundingBoxes) {
   EXPECT_THROW((void)voxel_hull({}, kRes), InputError);
 }
 
+// The per-frame form gives voxel_hull()'s hull, or nothing where voxel_hull() throws.
+TEST(VoxelHull, TryVoxelHullGivesTheSameHullOrNothing) {
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const std::vector<VoxelKey> voxels = test::random_blob(seed, 3);
+    for (const HullMethod method : {HullMethod::kExact, HullMethod::kQhull}) {
+      const auto hull = try_voxel_hull(voxels, kRes, method);
+      ASSERT_TRUE(hull.has_value()) << "seed " << seed;
+      const auto reference = voxel_hull(voxels, kRes, nullptr, method);
+      const auto a = hull->vertices();
+      const auto b = reference.vertices();
+      ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << "seed " << seed;
+      EXPECT_EQ(hull->triangles().size(), reference.triangles().size()) << "seed " << seed;
+    }
+  }
+  EXPECT_FALSE(try_voxel_hull({}, kRes).has_value());
+}
+
+// The stand-in hull of a cluster whose QuickHull failed: its box, closed and outward.
+TEST(VoxelHull, BoxHullIsTheBoxItself) {
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(0.1, -0.2, 0.3), Eigen::Vector3d(0.4, 0.5, 0.35));
+  const geometry::ConvexPolytope hull = box_hull(box);
+  EXPECT_EQ(hull.vertex_count(), 8);
+  EXPECT_EQ(hull.triangles().size(), 12u);
+  EXPECT_NEAR(hull.volume(), box.volume(), 1e-15);
+  const auto v = hull.vertices();
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d corner = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k));
+    EXPECT_TRUE(std::find(v.begin(), v.end(), corner) != v.end());
+  }
+  // Every face's outward normal points away from the centre.
+  for (const auto& t : hull.triangles()) {
+    const Eigen::Vector3d n = (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]);
+    EXPECT_GT(n.dot(v[t[0]] - box.center()), 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace veer::perception

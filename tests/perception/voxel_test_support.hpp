@@ -1,9 +1,12 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <random>
+#include <set>
 #include <vector>
 
+#include "veer/perception/point_cloud.hpp"
 #include "veer/perception/voxel_key.hpp"
 
 namespace veer::test {
@@ -33,6 +36,20 @@ inline std::vector<perception::VoxelKey> random_blob(unsigned seed, int balls) {
 inline std::vector<perception::VoxelKey> sorted(std::vector<perception::VoxelKey> keys) {
   std::sort(keys.begin(), keys.end());
   return keys;
+}
+
+// The unique voxels (first-hit order) of the finite points of `cloud` inside `crop` (sensor frame),
+// in a grid of `resolution` metres: a real frame's occupied voxels.
+inline std::vector<perception::VoxelKey> cloud_voxels(const perception::PointCloud& cloud,
+                                                      const Eigen::AlignedBox3d& crop, double resolution) {
+  std::vector<perception::VoxelKey> unique;
+  std::set<perception::VoxelKey> seen;
+  for (const Eigen::Vector3f& p : cloud.points) {
+    perception::VoxelKey k;
+    if (!p.allFinite() || !crop.contains(p.cast<double>()) || !perception::voxel_key(p, 1.0 / resolution, k)) continue;
+    if (seen.insert(k).second) unique.push_back(k);
+  }
+  return unique;
 }
 
 }  // namespace veer::test
