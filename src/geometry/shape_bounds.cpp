@@ -37,6 +37,18 @@ Eigen::Vector3d local_half_extents(const Shape& shape) {
   return std::visit(Visitor{}, shape);
 }
 
+namespace {
+
+// The box of 8 corners, corner i having bit 0 set for +x, bit 1 for +y, bit 2 for +z.
+ConvexPolytope box_of_corners(std::vector<Eigen::Vector3d> corners) {
+  // Two counter-clockwise triangles per face, seen from outside.
+  std::vector<std::array<int, 3>> triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                                               {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  return ConvexPolytope(std::move(corners), std::move(triangles));
+}
+
+}  // namespace
+
 ConvexPolytope box_polytope(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& half_extents) {
   const Eigen::Vector3d& h = half_extents;
   std::vector<Eigen::Vector3d> corners;
@@ -45,14 +57,15 @@ ConvexPolytope box_polytope(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d
     const Eigen::Vector3d p_B((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
     corners.push_back(X_WB * p_B);
   }
-  // Two counter-clockwise triangles per face, seen from outside.
-  std::vector<std::array<int, 3>> triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
-                                               {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
-  return ConvexPolytope(std::move(corners), std::move(triangles));
+  return box_of_corners(std::move(corners));
 }
 
 ConvexPolytope box_polytope(const Eigen::AlignedBox3d& box) {
-  return box_polytope(Eigen::Isometry3d(Eigen::Translation3d(box.center())), 0.5 * box.sizes());
+  // The box's own corners, exactly (Eigen's corner k has the same bit order).
+  std::vector<Eigen::Vector3d> corners;
+  corners.reserve(8);
+  for (int i = 0; i < 8; ++i) corners.push_back(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)));
+  return box_of_corners(std::move(corners));
 }
 
 }  // namespace veer::geometry

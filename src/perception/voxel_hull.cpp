@@ -1,9 +1,13 @@
 #include "veer/perception/voxel_hull.hpp"
 
+#include "veer/geometry/shape_bounds.hpp"
+
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -240,9 +244,12 @@ int voxel_hull_candidates(std::span<const VoxelKey> voxels, std::vector<Eigen::V
   return detail::voxel_hull_candidates(voxels, corners, detail::CandidateSearch::kAuto);
 }
 
-geometry::ConvexPolytope voxel_hull(std::span<const VoxelKey> voxels, double resolution, int* hull_points,
-                                    HullMethod method) {
-  if (voxels.empty()) throw InputError("voxel hull: no voxels");
+namespace {
+
+// voxel_hull() of non-empty `voxels`, without the throw: nothing when QuickHull fails, with its
+// message in `error` when given.
+std::optional<geometry::ConvexPolytope> hull_of_voxels(std::span<const VoxelKey> voxels, double resolution,
+                                                       int* hull_points, HullMethod method, std::string* error) {
   std::vector<Eigen::Vector3d> corners;
   voxel_hull_candidates(voxels, corners);
   if (hull_points != nullptr) *hull_points = static_cast<int>(corners.size());
@@ -250,14 +257,32 @@ geometry::ConvexPolytope voxel_hull(std::span<const VoxelKey> voxels, double res
   // this input (its many coplanar points cost Qhull facet merging) and with the same vertices.
   // The candidates hold every vertex of a solid (at least one whole cube), so they span 3-D; Qhull
   // stays as the fallback should the exact construction ever report an inconsistency.
-  if (method == HullMethod::kQhull) return detail::solid_hull(corners, resolution);
+  if (method == HullMethod::kQhull) return detail::try_solid_hull(corners, resolution, error);
   std::vector<std::array<int, 3>> lattice;
   lattice.reserve(corners.size());
   for (const Eigen::Vector3d& c : corners) {
     lattice.push_back({static_cast<int>(c.x()), static_cast<int>(c.y()), static_cast<int>(c.z())});
   }
-  if (auto hull = detail::lattice_hull(lattice, resolution)) return std::move(*hull);
-  return detail::solid_hull(corners, resolution);
+  if (auto hull = detail::lattice_hull(lattice, resolution)) return hull;
+  return detail::try_solid_hull(corners, resolution, error);
 }
+
+}  // namespace
+
+geometry::ConvexPolytope voxel_hull(std::span<const VoxelKey> voxels, double resolution, int* hull_points,
+                                    HullMethod method) {
+  if (voxels.empty()) throw InputError("voxel hull: no voxels");
+  std::string error;
+  if (auto hull = hull_of_voxels(voxels, resolution, hull_points, method, &error)) return std::move(*hull);
+  throw InputError(error);
+}
+
+std::optional<geometry::ConvexPolytope> try_voxel_hull(std::span<const VoxelKey> voxels, double resolution,
+                                                       HullMethod method) {
+  if (voxels.empty()) return std::nullopt;
+  return hull_of_voxels(voxels, resolution, nullptr, method, nullptr);
+}
+
+geometry::ConvexPolytope box_hull(const Eigen::AlignedBox3d& box) { return geometry::box_polytope(box); }
 
 }  // namespace veer::perception

@@ -21,7 +21,7 @@ namespace veer::geometry {
 /// corners in W: corner i has bit 0 set for +x, bit 1 for +y, bit 2 for +z (in the box's frame).
 [[nodiscard]] ConvexPolytope box_polytope(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& half_extents);
 
-/// The axis-aligned box `box` as a polytope of its 8 corners (same frame, same corner order).
+/// The axis-aligned box `box` as a polytope of exactly its 8 corners (same frame, same corner order).
 [[nodiscard]] ConvexPolytope box_polytope(const Eigen::AlignedBox3d& box);
 
 }  // namespace veer::geometry
