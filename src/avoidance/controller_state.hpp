@@ -2,10 +2,10 @@
 // remembers between steps (ControllerMemory), plus the stage functions each step runs.
 #pragma once
 
-#include <cstdint>
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -83,7 +83,7 @@ struct ControllerMemory {
   /// A failed re-plan is not retried until a new frame arrives or the arm is on another path.
   bool plan_failed{false};
   std::uint64_t failed_path{0};  ///< id() of the path whose re-plan failed
-  std::size_t faults_caught{0};                     ///< times the step's last-resort catch fired
+  std::size_t faults_caught{0};  ///< times the step's last-resort catch fired
 };
 
 /// Turns `d` into a protective stop for `reason` (what it measured stays).

@@ -11,6 +11,7 @@ veer_add_layer(planning
     time_parameterization.cpp
     motion_checker.cpp
     local_planner.cpp
+    planner_registry.cpp
     local_goal.cpp
   PUBLIC_DEPS veer::collision veer::geometry
   PRIVATE_DEPS ${VEER_OMPL_LIBRARY})

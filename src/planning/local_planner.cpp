@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
-#include <map>
 #include <random>
 #include <string>
 #include <utility>
@@ -20,21 +19,9 @@
 #include <ompl/base/spaces/RealVectorStateProjections.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/planners/est/BiEST.h>
-#include <ompl/geometric/planners/est/EST.h>
-#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
-#include <ompl/geometric/planners/kpiece/KPIECE1.h>
-#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
-#include <ompl/geometric/planners/prm/LazyPRM.h>
-#include <ompl/geometric/planners/prm/PRM.h>
-#include <ompl/geometric/planners/rrt/BiTRRT.h>
-#include <ompl/geometric/planners/rrt/LazyRRT.h>
-#include <ompl/geometric/planners/rrt/RRT.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/geometric/planners/rrt/RRTstar.h>
-#include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/util/Console.h>
 
+#include "planner_registry.hpp"
 #include "veer/error.hpp"
 
 namespace veer::planning {
@@ -153,44 +140,6 @@ class SeededSampler final : public ob::StateSampler {
   std::atomic<std::size_t>* samples_;
 };
 
-// A planner whose own generator (OMPL's protected rng_) is seeded by the call.
-template <class Planner>
-class Seeded final : public Planner {
- public:
-  Seeded(const ob::SpaceInformationPtr& si, std::uint32_t seed) : Planner(si) { this->rng_.setLocalSeed(seed); }
-};
-
-using PlannerFactory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, std::uint32_t)>;
-
-template <class Planner>
-PlannerFactory seeded() {
-  return
-      [](const ob::SpaceInformationPtr& si, std::uint32_t seed) { return std::make_shared<Seeded<Planner>>(si, seed); };
-}
-template <class Planner>
-PlannerFactory plain() {
-  return [](const ob::SpaceInformationPtr& si, std::uint32_t) { return std::make_shared<Planner>(si); };
-}
-
-const std::map<std::string, PlannerFactory>& planner_factories() {
-  static const std::map<std::string, PlannerFactory> factories = {
-      {"RRTConnect", seeded<og::RRTConnect>()},
-      {"RRT", seeded<og::RRT>()},
-      {"RRTstar", seeded<og::RRTstar>()},
-      {"BiTRRT", plain<og::BiTRRT>()},
-      {"LazyRRT", seeded<og::LazyRRT>()},
-      {"PRM", seeded<og::PRM>()},
-      {"LazyPRM", plain<og::LazyPRM>()},
-      {"KPIECE1", seeded<og::KPIECE1>()},
-      {"BKPIECE1", seeded<og::BKPIECE1>()},
-      {"LBKPIECE1", seeded<og::LBKPIECE1>()},
-      {"EST", seeded<og::EST>()},
-      {"BiEST", seeded<og::BiEST>()},
-      {"SBL", seeded<og::SBL>()},
-  };
-  return factories;
-}
-
 void check_bounds(const JointBounds& b) {
   if (b.lower.size() == 0) throw InputError("local planner: joint bounds are empty");
   if (b.lower.size() != b.upper.size()) {
@@ -207,7 +156,7 @@ void check_bounds(const JointBounds& b) {
 }
 
 void check_options(const PlannerOptions& o) {
-  if (!planner_factories().contains(o.planner)) {
+  if (!detail::planner_factories().contains(o.planner)) {
     std::string names;
     for (const auto& name : available_planners()) names += (names.empty() ? "" : ", ") + name;
     throw InputError("local planner: unknown planner '" + o.planner + "' (known: " + names + ")");
@@ -281,7 +230,7 @@ const char* to_string(PlanStatus status) {
 
 std::vector<std::string> available_planners() {
   std::vector<std::string> names;
-  for (const auto& [name, factory] : planner_factories()) names.push_back(name);
+  for (const auto& [name, factory] : detail::planner_factories()) names.push_back(name);
   return names;
 }
 
@@ -372,7 +321,7 @@ struct LocalPlanner::Impl {
     }
 
     // One planner per call: its trees start empty and its generator is seeded by this call.
-    ob::PlannerPtr planner = planner_factories().at(options.planner)(si, stream_seed(seed, 1u << 20));
+    ob::PlannerPtr planner = detail::planner_factories().at(options.planner)(si, stream_seed(seed, 1u << 20));
     // Free the planner's states on every exit: some OMPL 1.5 planners (LazyPRM) free them only in
     // clear(), not in their destructor.
     struct ClearOnExit {

@@ -12,7 +12,6 @@
 #include "veer/robot/baxter.hpp"
 #include "veer/robot/forward_kinematics.hpp"
 
-
 namespace veer::avoidance {
 namespace {
 
