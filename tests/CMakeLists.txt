@@ -10,6 +10,9 @@ add_subdirectory(support)  # veer_test_support, veer_test_scenes, veer_allocatio
 function(veer_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   veer_add_executable(${name} SOURCES ${ARG_SOURCES} DEPS ${ARG_DEPS} veer_test_support GTest::gtest_main GTest::gmock)
+  # The test code itself at -O1 in the optimised build (it compiles in half the time of -O3); the library
+  # under test keeps its own flags.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "VEER_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
