@@ -55,3 +55,6 @@ if(CLANG_FORMAT)
   add_test(NAME format.check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format ${CLANG_FORMAT}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
+
+# Fails on a long paragraph or an unbacked measured figure in the documents (scripts/check-docs).
+add_test(NAME docs.check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-docs WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
