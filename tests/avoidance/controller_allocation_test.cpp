@@ -6,11 +6,10 @@
 #include <Eigen/Core>
 #include <span>
 
+#include "arm_sweep.hpp"
 #include "support/allocation_counter.hpp"
 #include "support/voxel_boxes.hpp"
 #include "veer/avoidance/controller.hpp"
-#include "veer/robot/baxter.hpp"
-#include "veer/robot/forward_kinematics.hpp"
 
 namespace veer::avoidance {
 namespace {
@@ -20,23 +19,7 @@ using Eigen::VectorXd;
 
 constexpr double kResolution = 0.01;
 
-VectorXd arm(double s0) {
-  VectorXd q(7);
-  q << s0, 0.0, 0.0, 0.3, 0.0, 0.3, 0.0;
-  return q;
-}
-
-struct Scene {
-  robot::RobotModel robot = robot::baxter_arm(robot::BaxterArm::kLeft);
-  planning::JointPath path{{arm(-0.6), arm(0.6)}};  // a horizontal sweep of the outstretched arm
-
-  [[nodiscard]] Vector3d hand_at(const VectorXd& q) const {
-    robot::LinkPoses poses(robot.chain);
-    robot::forward_kinematics(robot.chain, std::span<const double>(q.data(), 7), poses);
-    const auto& s = robot.collision.shapes.back();
-    return (poses.X_WL[s.link] * s.X_LS).translation();
-  }
-};
+using Scene = test_scene::ArmSweep;
 
 ControllerConfig config() {
   ControllerConfig c;

@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "arm_sweep.hpp"
 #include "support/dense_truth.hpp"
 #include "support/voxel_boxes.hpp"
 #include "veer/avoidance/static_obstacles.hpp"
@@ -24,11 +25,7 @@ using Eigen::VectorXd;
 
 constexpr double kResolution = 0.01;
 
-VectorXd arm(double s0) {
-  VectorXd q(7);
-  q << s0, 0.0, 0.0, 0.3, 0.0, 0.3, 0.0;
-  return q;
-}
+using test_scene::arm;
 
 // Generous planning budget: sanitizer builds are slow, and the planner stops at its first solution anyway.
 ControllerConfig test_config() {
@@ -38,18 +35,9 @@ ControllerConfig test_config() {
   return c;
 }
 
-struct Fixture {
-  robot::RobotModel robot = robot::baxter_arm(robot::BaxterArm::kLeft);
+struct Fixture : test_scene::ArmSweep {
   robot::MotionBound bound{robot.chain, robot.collision};
-  // The global path: a horizontal sweep of the outstretched arm about the shoulder.
-  planning::JointPath path{{arm(-0.6), arm(0.6)}};
 
-  [[nodiscard]] Vector3d hand_at(const VectorXd& q) const {
-    robot::LinkPoses poses(robot.chain);
-    robot::forward_kinematics(robot.chain, std::span<const double>(q.data(), 7), poses);
-    const auto& s = robot.collision.shapes.back();
-    return (poses.X_WL[s.link] * s.X_LS).translation();
-  }
   // A cube of whole voxels, `size` metres, centred on the hand's position at arc length s of the path.
   [[nodiscard]] test::VoxelBox cube_at(double s, double size) const {
     const Vector3d c = hand_at(path.at(s));
