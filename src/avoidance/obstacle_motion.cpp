@@ -78,9 +78,9 @@ void sweep_obstacles(const perception::ObstacleSet& set, std::span<const Eigen::
       const auto vertices = o.hull_W.vertices();
       points.assign(vertices.begin(), vertices.end());
       for (const Eigen::Vector3d& p : vertices) points.push_back(p + shift);
-      try {
-        o.hull_W = perception::convex_hull(points);
-      } catch (const std::exception&) {
+      if (auto hull = perception::try_convex_hull(points)) {
+        o.hull_W = std::move(*hull);
+      } else {
         // Qhull refused the points: their bounding box still contains the swept volume.
         Eigen::AlignedBox3d box;
         for (const Eigen::Vector3d& p : points) box.extend(p);

@@ -178,11 +178,10 @@ ConvexPolytope detail::solid_hull(std::span<const Eigen::Vector3d> points, doubl
   throw InputError(error);
 }
 
-geometry::ConvexPolytope convex_hull(std::span<const Eigen::Vector3d> points) {
-  if (points.empty()) throw InputError("convex hull: no points");
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!points[i].allFinite()) throw InputError("convex hull: point " + std::to_string(i) + " is not finite");
-  }
+namespace {
+
+// The hull of non-empty, finite points; nothing (Qhull's message in `error`, when given) when Qhull fails.
+std::optional<ConvexPolytope> hull_of_finite(std::span<const Eigen::Vector3d> points, std::string* error) {
   const Spread s = principal_spread(points);
   // Flatness relative to the cloud's size (and absolute for a cloud of one point).
   const double scale = std::max(s.extents(0), 1e-300);
@@ -190,7 +189,27 @@ geometry::ConvexPolytope convex_hull(std::span<const Eigen::Vector3d> points) {
   if (s.extents(0) <= 1e-12 * std::max(1.0, s.centre.cwiseAbs().maxCoeff())) return single_point(points[0]);
   if (s.extents(1) <= flat) return segment_hull(points, s);
   if (s.extents(2) <= flat) return planar_hull(points, s);
-  return detail::solid_hull(points, 1.0);
+  return detail::try_solid_hull(points, 1.0, error);
+}
+
+}  // namespace
+
+geometry::ConvexPolytope convex_hull(std::span<const Eigen::Vector3d> points) {
+  if (points.empty()) throw InputError("convex hull: no points");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite()) throw InputError("convex hull: point " + std::to_string(i) + " is not finite");
+  }
+  std::string error;
+  if (auto hull = hull_of_finite(points, &error)) return std::move(*hull);
+  throw InputError(error);
+}
+
+std::optional<geometry::ConvexPolytope> try_convex_hull(std::span<const Eigen::Vector3d> points) {
+  if (points.empty()) return std::nullopt;
+  for (const auto& p : points) {
+    if (!p.allFinite()) return std::nullopt;
+  }
+  return hull_of_finite(points, nullptr);
 }
 
 }  // namespace veer::perception

@@ -68,5 +68,24 @@ TEST(ConvexHull, RejectsEmptyAndNonFiniteInput) {
   EXPECT_THROW(convex_hull(pts), InputError);
 }
 
+TEST(ConvexHull, TheNonThrowingFormGivesTheSameHullOrNothingForBadInput) {
+  std::mt19937 rng(kSeed);
+  std::normal_distribution<double> g(0.0, 0.1);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 300; ++i) pts.emplace_back(g(rng), g(rng), g(rng));
+  const auto hull = convex_hull(pts);
+  const auto tried = try_convex_hull(pts);
+  ASSERT_TRUE(tried.has_value()) << "seed " << kSeed;
+  ASSERT_EQ(tried->vertex_count(), hull.vertex_count());
+  for (int i = 0; i < hull.vertex_count(); ++i) EXPECT_EQ(tried->vertices()[i], hull.vertices()[i]);
+  ASSERT_EQ(tried->triangles().size(), hull.triangles().size());
+  for (std::size_t t = 0; t < hull.triangles().size(); ++t) EXPECT_EQ(tried->triangles()[t], hull.triangles()[t]);
+
+  EXPECT_FALSE(try_convex_hull(std::vector<Eigen::Vector3d>{}).has_value());
+  pts.back().x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(try_convex_hull(pts).has_value());
+  EXPECT_EQ(try_convex_hull(std::vector<Eigen::Vector3d>(3, Eigen::Vector3d(1, 2, 3)))->vertex_count(), 1);
+}
+
 }  // namespace
 }  // namespace veer::perception
