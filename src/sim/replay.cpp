@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <variant>
 
+#include "report_document.hpp"
+
 namespace veer::sim {
 namespace {
 
@@ -68,7 +70,7 @@ const char* action_name(Action action) { return avoidance::to_string(action); }
 
 std::string replay_json(const Scenario& scenario, const Report& report, std::span<const ReplayFrame> frames,
                         const ReportJsonOptions& options) {
-  json summary = json::parse(report_json(report, options));
+  json summary = detail::report_document(report, options);
   summary.erase("obstacles");  // per-event latencies: in the report file, too long for the page header
   std::vector<geometry::PlacedShape> statics;
   scenario.scene.static_shapes(statics);

@@ -7,6 +7,8 @@
 #include <numeric>
 #include <sstream>
 
+#include "report_document.hpp"
+
 namespace veer::sim {
 namespace {
 
@@ -56,7 +58,7 @@ TimingStats TimingStats::of_seconds(std::vector<double> seconds) {
   return s;
 }
 
-std::string report_json(const Report& r, const ReportJsonOptions& options) {
+nlohmann::json detail::report_document(const Report& r, const ReportJsonOptions& options) {
   json j;
   j["scenario"] = r.scenario;
   j["description"] = r.description;
@@ -113,7 +115,11 @@ std::string report_json(const Report& r, const ReportJsonOptions& options) {
     j["stages_ms"] = stages;
     j["render_ms"] = stats_json(r.render_ms);
   }
-  return j.dump(2);
+  return j;
+}
+
+std::string report_json(const Report& r, const ReportJsonOptions& options) {
+  return detail::report_document(r, options).dump(2);
 }
 
 std::string report_summary(const Report& r) {
