@@ -5,10 +5,8 @@
 
 #include "support/dense_truth.hpp"
 #include "veer/error.hpp"
-#include "veer/io/scenario_file.hpp"
 #include "veer/robot/baxter.hpp"
 #include "veer/robot/motion_bound.hpp"
-#include "veer/sim/prepare_scenario.hpp"
 
 namespace veer::avoidance {
 namespace {
@@ -56,41 +54,6 @@ TEST(GlobalPath, GoesAroundTheStaticSceneAndKeepsTheClearance) {
     }
   }
   EXPECT_THROW((void)plan_global_path(robot, std::span(&post, 1), start, goal, -1.0), InputError);
-}
-
-// The scenario example of tests/sim, with a post across its straight path and a `plan` block.
-std::string scenario(const std::string& plan) {
-  return R"(name: planned
-robot: baxter_left
-start: [-0.6, 0.0, 0.0, 0.3, 0.0, 0.3, 0.0]
-goal:  [0.6, 0.0, 0.0, 0.3, 0.0, 0.3, 0.0]
-camera: {position: [1.8, 0.3, 0.6], look_at: [0.6, 0.3, 0.0]}
-static:
-  - box: {size: [0.08, 0.08, 0.25], position: [1.05, 0.25, 0.3]}
-obstacles: []
-duration: 2.0
-)" + plan;
-}
-
-TEST(GlobalPath, ScenarioFilesPlanTheirPathWhenAsked) {
-  const sim::Scenario straight = io::parse_scenario(scenario(""), "s.yaml", ".");
-  EXPECT_EQ(straight.waypoints.size(), 2u);
-  const sim::Scenario planned =
-      sim::prepare_scenario(io::parse_scenario(scenario("plan: {clearance: 0.01, seed: 3}\n"), "s.yaml", "."));
-  EXPECT_EQ(planned.waypoints.front(), straight.waypoints.front());
-  EXPECT_EQ(planned.waypoints.back(), straight.waypoints.back());
-  const auto error_of = [](const std::string& yaml) -> std::string {
-    try {
-      (void)sim::prepare_scenario(io::parse_scenario(yaml, "s.yaml", "."));
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "";
-  };
-  EXPECT_NE(error_of(scenario("plan: {planer: RRT}\n")).find("s.yaml: plan.planer: unknown field"), std::string::npos)
-      << error_of(scenario("plan: {planer: RRT}\n"));
-  EXPECT_NE(error_of(scenario("plan: {clearance: -1}\n")).find("plan.clearance: must be >= 0"), std::string::npos);
-  EXPECT_NE(error_of(scenario("plan: {planner: Teleport}\n")).find("plan"), std::string::npos);
 }
 
 }  // namespace

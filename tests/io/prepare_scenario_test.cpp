@@ -77,5 +77,26 @@ TEST(PrepareScenario, AnUnusableRequestNamesTheFileAndThePlan) {
   }
 }
 
+TEST(PrepareScenario, ScenarioFilesPlanTheirPathWhenAsked) {
+  const sim::Scenario straight = io::parse_scenario(scenario(""), "s.yaml", ".");
+  EXPECT_EQ(straight.waypoints.size(), 2u);
+  const sim::Scenario planned =
+      sim::prepare_scenario(io::parse_scenario(scenario("plan: {clearance: 0.01, seed: 3}\n"), "s.yaml", "."));
+  EXPECT_EQ(planned.waypoints.front(), straight.waypoints.front());
+  EXPECT_EQ(planned.waypoints.back(), straight.waypoints.back());
+  const auto error_of = [](const std::string& yaml) -> std::string {
+    try {
+      (void)sim::prepare_scenario(io::parse_scenario(yaml, "s.yaml", "."));
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error_of(scenario("plan: {planer: RRT}\n")).find("s.yaml: plan.planer: unknown field"), std::string::npos)
+      << error_of(scenario("plan: {planer: RRT}\n"));
+  EXPECT_NE(error_of(scenario("plan: {clearance: -1}\n")).find("plan.clearance: must be >= 0"), std::string::npos);
+  EXPECT_NE(error_of(scenario("plan: {planner: Teleport}\n")).find("plan"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace veer
