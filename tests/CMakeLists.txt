@@ -6,6 +6,18 @@ set(VEER_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Dire
 
 add_subdirectory(support)  # veer_test_support, veer_test_scenes, veer_allocation_counter
 
+# The headers almost every test includes (GoogleTest, Eigen, the standard library), parsed once into a
+# precompiled header that every test program reuses: parsing them was most of each test's compile time.
+# Only external headers: veer's own change too often to be worth it.
+add_library(veer_test_pch STATIC support/precompiled.cpp)
+target_link_libraries(veer_test_pch PUBLIC GTest::gtest GTest::gmock Eigen3::Eigen)
+veer_target_defaults(veer_test_pch)
+target_compile_options(veer_test_pch PRIVATE $<$<CONFIG:Release>:-O1>)
+target_precompile_headers(veer_test_pch PRIVATE
+  <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <Eigen/Geometry>
+  <algorithm> <array> <cmath> <cstdint> <filesystem> <fstream> <functional> <limits> <memory> <numbers>
+  <optional> <random> <set> <span> <string> <vector>)
+
 # veer_add_test(NAME SOURCES file... DEPS target...): one GoogleTest program, its cases in CTest.
 function(veer_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
@@ -13,6 +25,7 @@ function(veer_add_test name)
   # The test code itself at -O1 in the optimised build (it compiles in half the time of -O3); the library
   # under test keeps its own flags.
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
+  target_precompile_headers(${name} REUSE_FROM veer_test_pch)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "VEER_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
@@ -49,12 +62,7 @@ if(VEER_BUILD_APPS)
   add_subdirectory(viewer)  # HTML replay page (tests/viewer)
 endif()
 
-# Fails when a source file is not formatted as .clang-format says.
-find_program(CLANG_FORMAT NAMES clang-format-14 clang-format)
-if(CLANG_FORMAT)
-  add_test(NAME format.check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format ${CLANG_FORMAT}
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-endif()
+# Formatting is checked once per run by scripts/test (scripts/check-format), not in every test pass.
 
 # Fails on a long paragraph or an unbacked measured figure in the documents (scripts/check-docs).
 add_test(NAME docs.check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-docs WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

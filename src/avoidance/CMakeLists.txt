@@ -7,6 +7,7 @@ veer_add_layer(avoidance
     obstacle_motion.cpp
     decision.cpp
     controller.cpp
+    separation.cpp
     path_ahead.cpp
     rejoin.cpp
     evasion.cpp

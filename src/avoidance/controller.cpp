@@ -54,7 +54,7 @@ bool usable(const perception::ObstacleSet& set) {
 
 // A new frame: the monitor measures it, the tracker estimates its obstacles' velocities, and the path ahead is
 // checked against it or, when obstacles move, against where they may be within the prediction horizon.
-void take_frame(ControllerContext& c, ControllerMemory& m, const perception::ObstacleSet& set) {
+void take_frame(ControllerContext& c, ControllerMemory& m, const perception::ObstacleSet& set, double t_s) {
   m.seen = &set;
   m.seen_frame = set.frame_id();
   c.monitor.set_obstacles(set);
@@ -65,7 +65,10 @@ void take_frame(ControllerContext& c, ControllerMemory& m, const perception::Obs
   const auto velocities = m.tracker.update(set);
   m.obstacle_speed = m.tracker.max_speed();
   if (c.config.prediction_horizon_s > 0.0 && m.obstacle_speed > c.config.min_tracked_speed_mps) {
-    sweep_obstacles(set, velocities, c.config.prediction_horizon_s, c.config.min_tracked_speed_mps, m.swept);
+    // From the frame's exposure: the frame's age now, the command latency, then the horizon.
+    const double age = std::max(0.0, t_s - set.timestamp_s);
+    sweep_obstacles(set, velocities, c.config.prediction_horizon_s + age + c.config.command_latency_s,
+                    c.config.min_tracked_speed_mps, m.swept);
     m.ahead = &m.swept;
   }
 }
@@ -83,13 +86,28 @@ const collision::MonitorResult& measure_closest(ControllerContext& c, const Cont
   return r;
 }
 
+// A follow or slow-down decision within what speed and separation monitoring allows on the path being executed.
+Decision keep_separation(Decision d, const SeparationLimit& limit) {
+  if (d.action == Action::kNewPath || d.action == Action::kStop || !(limit.factor < d.speed_factor)) return d;
+  if (limit.factor <= 0.0) return stop(std::move(d), Reason::kSeparation);
+  d.action = Action::kScaleSpeed;
+  d.reason = Reason::kSeparation;
+  d.speed_factor = limit.factor;
+  return d;
+}
+
 // The decision for one step, before the deadline is applied.
 Decision decide(ControllerContext& c, ControllerMemory& m, const ControllerInput& in) {
   Decision d;
   const ControllerConfig& config = c.config;
   const int dof = c.robot.chain.dof();
   if (!state_fits(in, dof)) return stop(std::move(d), Reason::kInvalidState);
-  for (int j = 0; j < dof; ++j) c.q[j] = in.q[static_cast<std::size_t>(j)];
+  // The decision acts the command latency from now: decide for where the arm will be then (its velocity held;
+  // within the joint limits).
+  for (int j = 0; j < dof; ++j) {
+    const auto i = static_cast<std::size_t>(j);
+    c.q[j] = std::clamp(in.q[i] + in.qdot[i] * config.command_latency_s, c.limits.lower[j], c.limits.upper[j]);
+  }
 
   if (in.obstacles == nullptr) {
     m.seen = nullptr;
@@ -99,10 +117,12 @@ Decision decide(ControllerContext& c, ControllerMemory& m, const ControllerInput
   // A frame is new when the caller says so, when it is another frame (its id) or lives elsewhere (re-taking a
   // frame only repeats work; missing one would keep measuring a stale set).
   if (in.new_frame || in.obstacles != m.seen || in.obstacles->frame_id() != m.seen_frame) {
-    take_frame(c, m, *in.obstacles);
+    take_frame(c, m, *in.obstacles, in.t_s);
   }
   if (!usable(*m.seen)) return stop(std::move(d), Reason::kUnusableFrame);
-  if (!(in.t_s - m.seen->timestamp_s <= config.stale_timeout_s)) return stop(std::move(d), Reason::kStaleData);
+  if (!(in.t_s - m.seen->timestamp_s <= config.camera_latency_s + config.stale_timeout_s)) {
+    return stop(std::move(d), Reason::kStaleData);
+  }
 
   const collision::MonitorResult& closest = measure_closest(c, in, d);
   if (closest.status == collision::MonitorStatus::kInvalidInput) return stop(std::move(d), Reason::kInvalidState);
@@ -110,6 +130,13 @@ Decision decide(ControllerContext& c, ControllerMemory& m, const ControllerInput
     return stop(std::move(d), Reason::kUnusableFrame);
   }
   const double distance = closest.distance;
+  const SeparationLimit separation = separation_limit(c, m, in, closest);
+  d.separation = separation.terms;
+  if (separation.factor <= 0.0 && !m.stopped_close && distance >= config.stop_distance_m) {
+    // It cannot stop in time on this path: step aside if an obstacle is coming, else brake.
+    Evasion aside = evade(c, m, in, distance, std::move(d));
+    return aside.taken ? std::move(aside.decision) : stop(std::move(aside.decision), Reason::kSeparation);
+  }
 
   // Too close: a protective stop (latched until the resume distance), unless stopping is what is unsafe.
   if (distance < config.stop_distance_m) m.stopped_close = true;
@@ -125,10 +152,11 @@ Decision decide(ControllerContext& c, ControllerMemory& m, const ControllerInput
     d.action = Action::kFollow;
     d.reason = Reason::kClear;
     d.speed_factor = 1.0;
-    return rejoin(c, m, in, distance, std::move(d));
+    return keep_separation(rejoin(c, m, in, distance, std::move(d)), separation);
   }
   d = check_path_ahead(c, m, in, distance, std::move(d));
-  if (d.action == Action::kFollow) return rejoin(c, m, in, distance, std::move(d));
+  if (d.action == Action::kFollow) return keep_separation(rejoin(c, m, in, distance, std::move(d)), separation);
+  if (d.action == Action::kScaleSpeed) return keep_separation(std::move(d), separation);
   if (d.action == Action::kStop && (d.reason == Reason::kLocalGoalBlocked || d.reason == Reason::kNoLocalPath)) {
     return std::move(evade(c, m, in, distance, std::move(d)).decision);
   }
@@ -149,7 +177,8 @@ ControllerContext::ControllerContext(robot::RobotModel r, std::span<const geomet
       limits(joint_bounds(robot.chain, "avoidance controller")),
       planner(planner_options(config)),
       arc_per_metre(metres_to_arc_length(description->motion_bound())),
-      q(robot.chain.dof()) {
+      q(robot.chain.dof()),
+      qdot_nominal(robot.chain.dof()) {
   if (!clock) throw InputError("avoidance controller: no clock given");
 }
 

@@ -45,6 +45,16 @@ void ControllerConfig::validate(const std::string& where) const {
   check(std::isfinite(stale_timeout_s) && stale_timeout_s > 0.0, where, "stale_timeout", "must be > 0");
   check(std::isfinite(deadline_s) && deadline_s >= 0.0, where, "deadline", "must be >= 0");
   check(max_path_checks > 0, where, "max_path_checks", "must be > 0");
+  check(std::isfinite(camera_latency_s) && camera_latency_s >= 0.0, where, "camera_latency", "must be >= 0");
+  check(std::isfinite(command_latency_s) && command_latency_s >= 0.0, where, "command_latency", "must be >= 0");
+  check(std::isfinite(control_period_s) && control_period_s > 0.0, where, "control_period", "must be > 0");
+  check(std::isfinite(braking_deceleration) && braking_deceleration > 0.0, where, "braking_deceleration",
+        "must be > 0");
+  check(std::isfinite(braking_jerk) && braking_jerk > 0.0, where, "braking_jerk", "must be > 0");
+  check(std::isfinite(unknown_obstacle_speed_mps) && unknown_obstacle_speed_mps >= 0.0, where, "obstacle_speed",
+        "must be >= 0");
+  check(std::isfinite(intrusion_distance_m) && intrusion_distance_m >= 0.0, where, "intrusion_distance",
+        "must be >= 0");
 }
 
 }  // namespace veer::avoidance

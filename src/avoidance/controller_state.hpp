@@ -62,6 +62,7 @@ struct ControllerContext {
   planning::PlannerOptions planner;        ///< the local planner's settings
   double arc_per_metre;                    ///< arc length per metre of the arm's fastest point (motion bound)
   Eigen::VectorXd q;                       ///< the step's arm configuration (workspace)
+  Eigen::VectorXd qdot_nominal;            ///< the arm's joint velocity at speed factor 1 (workspace)
 };
 
 /// Everything the controller remembers from one step to the next: with the step's input, it determines the
@@ -85,6 +86,31 @@ struct ControllerMemory {
   std::uint64_t failed_path{0};  ///< id() of the path whose re-plan failed
   std::size_t faults_caught{0};  ///< times the step's last-resort catch fired
 };
+
+/// What speed and separation monitoring measures at one step (separation.cpp).
+struct SeparationInputs {
+  double clearance_m{0.0};            ///< closest distance, padded links to grown hulls, m
+  double robot_approach_mps{0.0};     ///< the arm's closest point toward the obstacle at speed factor 1, m/s
+  double obstacle_approach_mps{0.0};  ///< the obstacle toward the arm, m/s (tracked, or the unknown-speed default)
+  double fastest_joint_speed{0.0};    ///< fastest joint at speed factor 1, rad/s
+  double reaction_time_s{0.0};        ///< T_r: data age + command latency + control period, s
+};
+
+/// The speed factor speed and separation monitoring allows (1: no limit, 0: stop) and its terms at that factor.
+struct SeparationLimit {
+  double factor{1.0};
+  SeparationInputs inputs;
+  Separation terms;
+};
+
+/// The protective separation distance S_p = S_h + S_r + S_s + C at speed factor `factor` (Z_d and Z_r are in the
+/// hulls' growth and the links' padding, so in the measured clearance already).
+Separation separation_terms(const ControllerConfig& config, double factor, const SeparationInputs& in);
+
+/// The largest speed factor at which the arm can still stop before the clearance falls below the safe distance
+/// (1 when it is not closing in or the settings turn monitoring off).
+SeparationLimit separation_limit(ControllerContext& c, const ControllerMemory& m, const ControllerInput& in,
+                                 const collision::MonitorResult& closest);
 
 /// Turns `d` into a protective stop for `reason` (what it measured stays).
 Decision stop(Decision d, Reason reason);

@@ -44,6 +44,8 @@ const char* to_string(Reason reason) {
       return "no_local_path";
     case Reason::kDeadlineOverrun:
       return "deadline_overrun";
+    case Reason::kSeparation:
+      return "separation";
   }
   return "invalid_state";
 }

@@ -15,6 +15,7 @@ ObstacleTracker::ObstacleTracker(TrackerOptions options) : options_(options) {}
 std::span<const Eigen::Vector3d> ObstacleTracker::update(const perception::ObstacleSet& set) {
   const std::size_t n = set.obstacles.size();
   velocities_.assign(n, Eigen::Vector3d::Zero());
+  tracked_.assign(n, 0);
   const double dt = set.timestamp_s - previous_t_;
   if (have_previous_ && dt > 0.0 && std::isfinite(dt)) {
     const double gate = options_.max_speed_mps * dt + options_.gate_margin_m;
@@ -33,6 +34,7 @@ std::span<const Eigen::Vector3d> ObstacleTracker::update(const perception::Obsta
       const Eigen::Vector3d measured = (c - previous_centroids_[static_cast<std::size_t>(match)]) / dt;
       const Eigen::Vector3d& before = previous_velocities_[static_cast<std::size_t>(match)];
       velocities_[i] = before + options_.smoothing * (measured - before);
+      tracked_[i] = 1;
     }
   }
   previous_centroids_.resize(n);
@@ -54,6 +56,7 @@ void ObstacleTracker::reset() {
   previous_centroids_.clear();
   previous_velocities_.clear();
   velocities_.clear();
+  tracked_.clear();
 }
 
 void sweep_obstacles(const perception::ObstacleSet& set, std::span<const Eigen::Vector3d> velocities, double horizon_s,

@@ -40,6 +40,14 @@ avoidance::ControllerConfig read_controller_config(const Fields& f, const YAML::
       {"plan_budget", real(c.plan_budget_s)},
       {"stale_timeout", real(c.stale_timeout_s)},
       {"deadline", real(c.deadline_s)},
+      {"camera_latency", real(c.camera_latency_s)},
+      {"command_latency", real(c.command_latency_s)},
+      {"control_period", real(c.control_period_s)},
+      {"braking_deceleration", real(c.braking_deceleration)},
+      {"braking_jerk", real(c.braking_jerk)},
+      {"obstacle_speed", real(c.unknown_obstacle_speed_mps)},
+      {"intrusion_distance", real(c.intrusion_distance_m)},
+      {"ssm", [&](const YAML::Node& n, const std::string& name) { c.ssm = n.IsDefined() && f.boolean(n, name); }},
       {"planner",
        [&](const YAML::Node& n, const std::string& name) {
          if (!n.IsScalar()) f.fail(name, "must be a planner name");

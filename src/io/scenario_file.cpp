@@ -19,12 +19,31 @@ class Parser : private detail::Fields {
   sim::Scenario parse(std::string_view yaml) {
     const YAML::Node root = detail::load_document(std::string(yaml), where());
     if (!root.IsMap()) fail("top level", "must be a map of fields (name, robot, start, ...)");
-    only_keys(root, "", {"name",      "description", "robot",        "start",
-                         "goal",      "path",        "speed_scale",  "max_acceleration",
-                         "camera",    "static",      "obstacles",    "safe_distance",
-                         "duration",  "seed",        "control_rate", "simulate_delay",
-                         "workspace", "perception",  "controller",   "expect",
-                         "plan"});
+    only_keys(root, "",
+              {"name",
+               "description",
+               "robot",
+               "start",
+               "goal",
+               "path",
+               "speed_scale",
+               "max_acceleration",
+               "camera",
+               "static",
+               "obstacles",
+               "safe_distance",
+               "duration",
+               "seed",
+               "control_rate",
+               "simulate_delay",
+               "workspace",
+               "perception",
+               "controller",
+               "expect",
+               "plan",
+               "max_jerk",
+               "tracking_time_constant",
+               "latency"});
 
     const std::string name = string(required(root, "name"), "name");
     if (name.empty()) fail("name", "must not be empty");
@@ -57,19 +76,19 @@ class Parser : private detail::Fields {
       if (!(s.speed_scale > 0.0 && s.speed_scale <= 1.0)) fail("speed_scale", "must be in (0, 1]");
     }
     const int dof = s.robot.chain.dof();
-    s.max_acceleration = Eigen::VectorXd::Constant(dof, sim::kDefaultMaxAcceleration);
-    if (const YAML::Node a = root["max_acceleration"]) {
-      if (a.IsSequence()) {
-        const Eigen::VectorXd v = vector(a, "max_acceleration", dof);
-        for (int i = 0; i < dof; ++i) {
-          if (!(v[i] > 0.0)) fail("max_acceleration[" + std::to_string(i) + "]", "must be positive");
-        }
-        s.max_acceleration = v;
-      } else {
-        const double v = number(a, "max_acceleration");
-        if (!(v > 0.0)) fail("max_acceleration", "must be positive");
-        s.max_acceleration.setConstant(v);
+    s.max_acceleration =
+        positive_per_joint(root["max_acceleration"], "max_acceleration", dof, sim::kDefaultMaxAcceleration);
+    s.max_jerk = positive_per_joint(root["max_jerk"], "max_jerk", dof, sim::kDefaultMaxJerk);
+    if (const YAML::Node tc = root["tracking_time_constant"]) {
+      s.tracking_time_constant_s = number(tc, "tracking_time_constant");
+      if (!(s.tracking_time_constant_s >= 0.0 && s.tracking_time_constant_s <= 1.0)) {
+        fail("tracking_time_constant", "must be in [0, 1] s");
       }
+    }
+    if (const YAML::Node l = root["latency"]) {
+      only_keys(l, "latency", {"camera", "command"});
+      if (l["camera"]) s.latency.camera_s = latency_value(l["camera"], "latency.camera");
+      if (l["command"]) s.latency.command_s = latency_value(l["command"], "latency.command");
     }
 
     s.camera = camera(required(root, "camera"));
@@ -126,6 +145,28 @@ class Parser : private detail::Fields {
   }
 
  private:
+  // A number for every joint, or one per joint; each > 0; `fallback` for every joint when the node is absent.
+  Eigen::VectorXd positive_per_joint(const YAML::Node& node, const std::string& field, int dof, double fallback) const {
+    if (!node) return Eigen::VectorXd::Constant(dof, fallback);
+    if (node.IsSequence()) {
+      const Eigen::VectorXd v = vector(node, field, dof);
+      for (int i = 0; i < dof; ++i) {
+        if (!(v[i] > 0.0)) fail(field + "[" + std::to_string(i) + "]", "must be positive");
+      }
+      return v;
+    }
+    const double v = number(node, field);
+    if (!(v > 0.0)) fail(field, "must be positive");
+    return Eigen::VectorXd::Constant(dof, v);
+  }
+
+  // A latency, s: finite, >= 0 and at most a second.
+  double latency_value(const YAML::Node& node, const std::string& field) const {
+    const double v = number(node, field);
+    if (!(v >= 0.0 && v <= 1.0)) fail(field, "must be in [0, 1] s");
+    return v;
+  }
+
   // `plan`: the global path from start to goal is to be planned against the static shapes (sim::prepare_scenario).
   sim::GlobalPlanRequest plan(const YAML::Node& node, bool has_goal) const {
     if (!has_goal) fail("plan", "needs 'goal' (a given 'path' is followed as it is)");

@@ -239,7 +239,8 @@ TrajectoryPoint TimeParameterization::state_at(double t) const {
   out.q = path_->at(out.position);
   out.qdot = Eigen::VectorXd::Zero(path_->dimension());
   out.qddot = Eigen::VectorXd::Zero(path_->dimension());
-  if (phases_.empty()) return out;
+  // After the end the arm rests where it ended: no velocity, no acceleration.
+  if (phases_.empty() || t > end_time()) return out;
   const Phase& p = phases_[phase_of(out.t)];
   const Eigen::VectorXd& u = (*runs_)[p.run].u;
   out.sddot = p.a;

@@ -20,6 +20,7 @@ veer_add_layer(sim
     avoidance_policy.cpp
     policy_registry.cpp
     arm_executor.cpp
+    joint_plant.cpp
     frame_scheduler.cpp
     ground_truth_recorder.cpp
     stage_statistics.cpp

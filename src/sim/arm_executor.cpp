@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <span>
 #include <utility>
 #include <vector>
@@ -11,24 +12,38 @@
 namespace veer::sim {
 namespace {
 
-planning::JointMotionLimits limits_of(const robot::KinematicChain& chain, const Eigen::VectorXd& max_acceleration) {
-  const std::span<const double> v = chain.velocity_limits();
-  return {Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())), max_acceleration};
+planning::JointMotionLimits command_limits(const PlantLimits& limits) {
+  return {limits.max_velocity, limits.max_acceleration};
 }
 
 double max_abs_difference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return (a - b).cwiseAbs().maxCoeff(); }
 
 }  // namespace
 
-ArmExecutor::ArmExecutor(const robot::KinematicChain& chain, planning::JointPath path,
-                         const Eigen::VectorXd& max_acceleration, double speed_scale)
+ArmExecutor::ArmExecutor(const robot::KinematicChain& chain, planning::JointPath path, const PlantLimits& limits,
+                         double speed_scale)
     : chain_(chain),
-      limits_(limits_of(chain, max_acceleration)),
+      limits_(command_limits(limits)),
       scenario_scale_(speed_scale),
       trajectory_(std::move(path), limits_, speed_scale, 0.0),
+      plant_(limits, trajectory_.path().front()),
       path_scale_(speed_scale) {}
 
+void ArmExecutor::advance_to(double t) {
+  if (t > t_) plant_.advance(trajectory_, t_, t - t_);
+  t_ = std::max(t_, t);
+}
+
+planning::TrajectoryPoint ArmExecutor::state() const {
+  planning::TrajectoryPoint p = trajectory_.state_at(t_);
+  p.q = plant_.q();
+  p.qdot = plant_.qdot();
+  p.qddot = plant_.qddot();
+  return p;
+}
+
 void ArmExecutor::apply(const Decision& d, double t_apply) {
+  advance_to(t_apply);  // the arm has moved on to the time the command acts
   switch (d.action) {
     case Action::kFollow:
       if (mode_ != Mode::kNominal) {
@@ -68,16 +83,34 @@ void ArmExecutor::stop(double t_apply) {
   ++counts_.stops;
 }
 
+double ArmExecutor::nominal_path_speed() const {
+  const planning::JointPath& path = trajectory_.path();
+  if (path.segment_count() == 0) return 0.0;
+  const planning::PathPosition here = trajectory_.state_at(t_).position;
+  const int i = std::clamp(here.segment, 0, path.segment_count() - 1);
+  const Eigen::VectorXd d = path.waypoint(i + 1) - path.waypoint(i);
+  const double n = d.norm();
+  if (!(n > 0.0)) return 0.0;
+  double v = std::numeric_limits<double>::infinity();
+  for (Eigen::Index j = 0; j < d.size(); ++j) {
+    if (std::abs(d[j]) > 1e-12 * n) v = std::min(v, limits_.max_velocity[j] * n / std::abs(d[j]));
+  }
+  return std::isfinite(v) ? path_scale_ * v : 0.0;
+}
+
 // Switches to the decision's path; false when it cannot be followed from the arm's state at t_apply.
 bool ArmExecutor::take_path(const Decision& d, double t_apply) {
   if (!d.path || d.path->dimension() != chain_.dof()) return false;
-  const planning::TrajectoryPoint now = trajectory_.state_at(t_apply);
-  if (max_abs_difference(d.path->front(), now.q) > kPathStartTolerance) return false;
+  advance_to(t_apply);
+  const Eigen::VectorXd& q_now = plant_.q();
+  const Eigen::VectorXd& qdot_now = plant_.qdot();
+  if (max_abs_difference(d.path->front(), q_now) > kPathStartTolerance) return false;
   for (const auto& w : d.path->waypoints()) {
     if (!chain_.within_limits(std::span<const double>(w.data(), static_cast<std::size_t>(w.size())))) return false;
   }
+  // The command starts where the arm is (the policy decided on a state predicted for when its command acts).
   std::vector<Eigen::VectorXd> waypoints = d.path->waypoints();
-  waypoints.front() = now.q;  // exact continuity of position
+  waypoints.front() = q_now;
   try {
     planning::JointPath path(std::move(waypoints));
     // Keep the arm's speed along the new path's first direction (the rest of its velocity is lost: a policy should
@@ -86,7 +119,7 @@ bool ArmExecutor::take_path(const Decision& d, double t_apply) {
     for (int i = 0; i < path.segment_count(); ++i) {
       if (path.segment_length(i) > 0.0) {
         const Eigen::VectorXd u = (path.waypoint(i + 1) - path.waypoint(i)).normalized();
-        sdot = std::max(0.0, now.qdot.dot(u));
+        sdot = std::max(0.0, qdot_now.dot(u));
         break;
       }
     }

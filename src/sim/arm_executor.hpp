@@ -1,5 +1,6 @@
 #pragma once
 
+#include "joint_plant.hpp"
 #include "veer/planning/time_parameterization.hpp"
 #include "veer/robot/kinematic_chain.hpp"
 #include "veer/sim/policy.hpp"
@@ -14,20 +15,30 @@ struct ExecutionCounts {
   int rejected_decisions{0};  ///< new paths refused (the arm stopped instead)
 };
 
-/// The simulated arm executing a policy's decisions: a time-parameterised path that a decision retimes (follow,
-/// scale speed, stop) or replaces (new path), continuous in position and path speed.
+/// The simulated arm executing a policy's decisions. A decision retimes (follow, scale speed, stop) or replaces
+/// (new path) the commanded motion, a time-parameterised path built from the arm's current state; the arm itself is
+/// a JointPlant that tracks the commanded motion within its velocity, acceleration and jerk limits, so no command
+/// makes it jump in velocity or acceleration: a stop is braking along the path.
 class ArmExecutor {
  public:
-  /// Follows `path` at `speed_scale` of the chain's velocity limits (joint accelerations up to
-  /// `max_acceleration`, rad/s^2 per joint) from t = 0. `chain` must outlive the executor. Throws veer::InputError when
-  /// the path cannot be parameterised.
-  ArmExecutor(const robot::KinematicChain& chain, planning::JointPath path, const Eigen::VectorXd& max_acceleration,
+  /// Follows `path` at `speed_scale` of the plant's velocity limits (the command's accelerations up to the plant's)
+  /// from t = 0. `chain` must outlive the executor. Throws veer::InputError when the path cannot be parameterised
+  /// or the limits are invalid.
+  ArmExecutor(const robot::KinematicChain& chain, planning::JointPath path, const PlantLimits& limits,
               double speed_scale);
 
-  /// The arm's state at t (s), on the motion being executed.
-  [[nodiscard]] planning::TrajectoryPoint state_at(double t) const { return trajectory_.state_at(t); }
-  /// The motion being executed.
+  /// Moves the arm on to time t (s, not before the last call's).
+  void advance_to(double t);
+  /// The arm's state at the time of the last advance_to(): q, qdot and qddot are the plant's; the path state is the
+  /// command's.
+  [[nodiscard]] planning::TrajectoryPoint state() const;
+  /// The commanded motion.
   [[nodiscard]] const planning::TimeParameterization& trajectory() const { return trajectory_; }
+  /// The arm.
+  [[nodiscard]] const JointPlant& plant() const { return plant_; }
+  /// Arc-length speed (rad/s) the command cruises at on its current segment at speed factor 1 (the path's speed
+  /// scale of the velocity limits along the segment's direction).
+  [[nodiscard]] double nominal_path_speed() const;
   /// True while the arm brakes to rest or holds there under a stop.
   [[nodiscard]] bool stopping() const { return mode_ == Mode::kStopping; }
   /// The changes counted so far.
@@ -48,6 +59,8 @@ class ArmExecutor {
   planning::JointMotionLimits limits_;
   double scenario_scale_;  // the speed scale a new path gets unless its decision asks for another
   planning::TimeParameterization trajectory_;
+  JointPlant plant_;
+  double t_{0.0};  // time of the plant's state
   Mode mode_{Mode::kNominal};
   double factor_{1.0};      // speed factor under kScaled
   double path_scale_{0.0};  // speed scale of the path being followed

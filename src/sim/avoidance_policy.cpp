@@ -26,6 +26,13 @@ avoidance::ControllerConfig scenario_controller_defaults(const Scenario& s) {
   defaults.resume_distance_m *= scale;
   defaults.check_distance_m = s.safe_distance + (defaults.check_distance_m - 0.10);
   defaults.seed = static_cast<std::uint32_t>(s.seed);
+  // The controller is told the loop it runs in: its latencies, its period and the arm's braking limits.
+  defaults.camera_latency_s = s.latency.camera_s;
+  defaults.command_latency_s = s.latency.command_s;
+  defaults.control_period_s = 1.0 / s.control_rate_hz;
+  const PlantLimits limits = plant_limits(s);
+  defaults.braking_deceleration = limits.max_acceleration.minCoeff();
+  defaults.braking_jerk = limits.max_jerk.minCoeff();
   return defaults;
 }
 
@@ -53,6 +60,7 @@ Decision AvoidancePolicy::step(const PolicyInput& input) {
   in.path_s = input.trajectory->path_state_at(input.t_s).s;
   in.obstacles = input.obstacles;
   in.new_frame = input.new_frame;
+  in.nominal_path_speed = input.nominal_path_speed;
   return Decision(state_->controller.step(in));
 }
 

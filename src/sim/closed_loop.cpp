@@ -1,8 +1,11 @@
 // The closed loop: each control step drives the stages in order and the run's report is assembled from them at
 // the end. One file per stage:
-//   arm_executor           the arm's motion under the decisions (follow, scale speed, stop, new path)
+//   arm_executor           the commanded motion under the decisions (follow, scale speed, stop, new path) and
+//                          the arm that tracks it within its velocity, acceleration and jerk limits (joint_plant)
 //   ground_truth_recorder  true clearance, collisions, goal, appear / clear latency
-//   frame_scheduler        when the camera renders a frame, and the newest one waiting for the pipeline
+//   frame_scheduler        when the camera exposes a frame, when it arrives (camera latency), and the newest one
+//                          waiting for the pipeline
+//   (command queue)        decisions in flight to the arm (command latency)
 //   (perception)           ObstaclePipeline::process on the waiting frame, then the policy's step
 //   stage_statistics       compute times in fixed slots per stage
 //   replay_recorder        the replay frames
@@ -11,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <optional>
 #include <span>
 #include <utility>
@@ -48,9 +52,9 @@ class ClosedLoop {
         options_(options),
         dt_(1.0 / scenario.control_rate_hz),
         steps_(static_cast<long>(std::floor(scenario.duration_s * scenario.control_rate_hz + kTimeEpsilon))),
-        arm_(scenario.robot.chain, planning::JointPath(scenario.waypoints), scenario.max_acceleration,
+        arm_(scenario.robot.chain, planning::JointPath(scenario.waypoints), plant_limits(scenario),
              scenario.speed_scale),
-        camera_(rendered_camera(scenario, options), scenario.seed),
+        camera_(rendered_camera(scenario, options), scenario.seed, scenario.latency.camera_s),
         pipeline_(scenario.perception),
         poses_(scenario.robot.chain),
         truth_(scenario),
@@ -65,8 +69,10 @@ class ClosedLoop {
   RunResult run() {
     for (long k = 0; k <= steps_; ++k) {
       const double t = static_cast<double>(k) * dt_;
-      if (pending_ && pending_->t_apply <= t + kTimeEpsilon) apply_pending();
-      const planning::TrajectoryPoint point = arm_.state_at(t);
+      if (pending_ && pending_->t_apply <= t + kTimeEpsilon) finish_pending();
+      apply_commands_due(t);
+      arm_.advance_to(t);
+      const planning::TrajectoryPoint point = arm_.state();
       place_arm(point.q);
       sc_.scene.obstacle_shapes_at(t, obstacles_W_);
       const double clearance = truth_.record(t, dt_, point.q, arm_W_, obstacles_W_, statics_W_, report_);
@@ -87,6 +93,11 @@ class ClosedLoop {
     bool frame{false};
     std::vector<char> seen;  // per true obstacle: represented in the set the decision saw
   };
+  // A decision on its way to the arm.
+  struct Command {
+    double t_apply{0.0};
+    Decision decision;
+  };
 
   // The arm's true link shapes (unpadded) at q, into arm_W_.
   void place_arm(const Eigen::VectorXd& q) {
@@ -99,7 +110,7 @@ class ClosedLoop {
   void cycle(double t, const planning::TrajectoryPoint& point) {
     const double cpu_start = thread_cpu_s();
     double cycle_s = 0.0;
-    const CapturedFrame* frame = camera_.take();
+    const CapturedFrame* frame = camera_.take(t);
     if (frame) cycle_s += perceive(*frame);
     PolicyInput input;
     input.t_s = t;
@@ -108,12 +119,17 @@ class ClosedLoop {
     input.trajectory = &arm_.trajectory();
     input.obstacles = report_.frames > 0 ? &set_ : nullptr;
     input.new_frame = frame != nullptr;
+    input.nominal_path_speed = arm_.nominal_path_speed();
     const auto start = StageClock::now();
     Decision decision = policy_.step(input);
     const double policy_s = seconds_since(start);
     cycle_s += policy_s;
     if (policy_stage_times_) timings_.record_policy_stages(decision.times);
     if (decision.predicted) ++report_.predicted_collisions;
+    if (decision.closest && !(decision.closest->distance >= report_.separation_clearance_m)) {
+      report_.separation_clearance_m = decision.closest->distance;
+      report_.separation_at_closest = decision.separation;
+    }
 
     std::vector<char> seen;
     if (frame) {
@@ -128,7 +144,25 @@ class ClosedLoop {
       return;
     }
     if (frame) truth_.observe_perception(t, seen);
-    arm_.apply(decision, t);
+    send(std::move(decision), t);
+  }
+
+  // The decision made (or finished) at t starts acting the command latency later.
+  void send(Decision decision, double t) {
+    if (sc_.latency.command_s <= 0.0) {
+      arm_.apply(decision, t);
+      return;
+    }
+    commands_.push_back(Command{t + sc_.latency.command_s, std::move(decision)});
+  }
+
+  // Applies, in order and each at its own time, the commands that have reached the arm by t.
+  void apply_commands_due(double t) {
+    while (!commands_.empty() && commands_.front().t_apply <= t + kTimeEpsilon) {
+      arm_.advance_to(commands_.front().t_apply);
+      arm_.apply(commands_.front().decision, commands_.front().t_apply);
+      commands_.pop_front();
+    }
   }
 
   // Runs the pipeline on a frame into set_; returns its wall-clock time, s.
@@ -158,17 +192,22 @@ class ClosedLoop {
     return 0.0;
   }
 
-  void apply_pending() {
+  void finish_pending() {
     Pending p = std::move(*pending_);
     pending_.reset();
     if (p.frame) truth_.observe_perception(p.t_apply, p.seen);
-    arm_.apply(p.decision, p.t_apply);
+    send(std::move(p.decision), p.t_apply);
   }
 
   void finish() {
     Report& r = report_;
     const double t_end = static_cast<double>(steps_) * dt_;
-    r.final_goal_distance = (arm_.state_at(t_end).q - sc_.goal()).cwiseAbs().maxCoeff();
+    arm_.advance_to(t_end);
+    r.final_goal_distance = (arm_.plant().q() - sc_.goal()).cwiseAbs().maxCoeff();
+    r.max_joint_acceleration_rad_s2 = arm_.plant().max_abs_acceleration();
+    r.max_joint_jerk_rad_s3 = arm_.plant().max_abs_jerk();
+    r.max_tracking_error_rad = arm_.plant().max_tracking_error();
+    if (r.reached_goal && r.planned_time_to_goal > 0.0) r.time_ratio = r.time_to_goal / r.planned_time_to_goal;
     const ExecutionCounts& counts = arm_.counts();
     r.replans = counts.replans;
     r.stops = counts.stops;
@@ -199,6 +238,7 @@ class ClosedLoop {
   std::vector<geometry::PlacedShape> arm_W_;
   perception::ObstacleSet set_;  // the newest set the pipeline delivered (valid once report_.frames > 0)
   std::optional<Pending> pending_;
+  std::deque<Command> commands_;  // in flight, oldest first
 };
 
 }  // namespace

@@ -27,14 +27,14 @@ struct CapturedFrame {
   double clearance_true{std::numeric_limits<double>::infinity()};  ///< true arm-obstacle clearance at t_s
 };
 
-/// The run's depth camera and its timing. Frame i is due at i / rate; it is captured at the first control step
+/// The run's depth camera and its timing. Frame i is due at i / rate; it is exposed at the first control step
 /// at or after that time, rendering the true scene (static shapes, obstacles, the arm) with the noise seeded by
-/// frame_seed(run seed, i). Only the newest frame the pipeline has not taken is kept: a newer capture overwrites
-/// it (counted as skipped).
+/// frame_seed(run seed, i), and arrives the camera latency later. Of the frames that have arrived, only the newest
+/// one the pipeline has not taken is kept: a newer arrival overwrites it (counted as skipped).
 class FrameScheduler {
  public:
   /// Throws veer::InputError when the camera's pose or model is invalid.
-  FrameScheduler(const ScenarioCamera& camera, std::uint64_t run_seed);
+  FrameScheduler(const ScenarioCamera& camera, std::uint64_t run_seed, double latency_s = 0.0);
 
   [[nodiscard]] const ScenarioCamera& settings() const { return settings_; }     ///< rate, size, pose, noise
   [[nodiscard]] const perception::CameraModel& model() const { return model_; }  ///< pinhole model
@@ -42,13 +42,14 @@ class FrameScheduler {
 
   /// True when the next frame is due at control time t (s).
   [[nodiscard]] bool due(double t) const;
-  /// Captures the due frame at time t: renders statics_W, obstacles_W and arm_W (in that order) and keeps them
-  /// with `clearance_true` as the waiting frame. Returns the render's wall-clock time, s.
+  /// Exposes the due frame at time t: renders statics_W, obstacles_W and arm_W (in that order) and sends them,
+  /// with `clearance_true`, on their way to the pipeline. Returns the render's wall-clock time, s.
   double capture(double t, std::span<const geometry::PlacedShape> statics_W,
                  std::span<const geometry::PlacedShape> obstacles_W, std::span<const geometry::PlacedShape> arm_W,
                  double clearance_true);
-  /// The waiting frame, now taken by the pipeline, or nullptr when none waits. Valid until the next capture().
-  [[nodiscard]] const CapturedFrame* take();
+  /// The newest frame that has arrived by time t (exposure + latency <= t) and was not taken yet, now taken by the
+  /// pipeline; nullptr when none waits. Valid until the next take().
+  [[nodiscard]] const CapturedFrame* take(double t);
 
   [[nodiscard]] int captured() const { return static_cast<int>(next_); }  ///< frames captured so far
   [[nodiscard]] int skipped() const { return skipped_; }  ///< frames overwritten before the pipeline took them
@@ -60,10 +61,14 @@ class FrameScheduler {
   DepthCameraSim camera_;
   std::uint64_t run_seed_;
   double period_s_;
+  double latency_s_;
   long next_{0};  // index of the next frame due
   int skipped_{0};
   bool waiting_{false};
-  CapturedFrame frame_;
+  CapturedFrame frame_;                    // the newest arrived frame (waiting_ while not taken)
+  std::vector<CapturedFrame> in_transit_;  // ring of exposed frames not arrived yet, oldest at first_
+  std::size_t first_{0};
+  std::size_t count_{0};
   std::vector<geometry::PlacedShape> scene_W_;  // what the camera renders
 };
 

@@ -39,7 +39,16 @@ double GroundTruthRecorder::record(double t, double dt, const Eigen::VectorXd& q
     r.collided = true;
     r.collision_time_s += dt;
   }
-  if (c.distance < scenario_.safe_distance) r.time_below_safe_s += dt;
+  if (c.distance < scenario_.safe_distance) {
+    r.time_below_safe_s += dt;
+    // Did the arm's own step close the clearance? The arm where it was one step ago against the obstacles where
+    // they are now: what the clearance would be had the arm not moved.
+    if (previous_arm_W_.size() == arm_W.size()) {
+      const TrueClearance before = approach_meter_.measure(previous_arm_W_, obstacles_W);
+      if (dt > 0.0 && (before.distance - c.distance) / dt > kApproachSpeed) r.time_approaching_below_safe_s += dt;
+    }
+  }
+  previous_arm_W_.assign(arm_W.begin(), arm_W.end());
   const TrueClearance s = static_meter_.measure(arm_W, statics_W);
   if (s.arm_shape >= 0 && (std::isnan(r.min_static_clearance) || s.distance < r.min_static_clearance)) {
     r.min_static_clearance = s.distance;

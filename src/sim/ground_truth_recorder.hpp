@@ -18,6 +18,9 @@ namespace veer::sim {
 /// these into the report's ground-truth and latency fields.
 class GroundTruthRecorder {
  public:
+  /// Speed (m/s) above which the arm's motion counts as closing in on an obstacle (time_approaching_below_safe_s).
+  static constexpr double kApproachSpeed = 1e-3;
+
   /// For `scenario`'s robot, obstacles (names, in scene order), goal, safe distance and workspace box. The
   /// scenario must outlive the recorder.
   explicit GroundTruthRecorder(const Scenario& scenario);
@@ -45,7 +48,9 @@ class GroundTruthRecorder {
   double represented_tolerance_m_;
   ClearanceMeter obstacle_meter_;
   ClearanceMeter static_meter_;
-  std::vector<LatencyTracker> trackers_;  // one per obstacle
+  ClearanceMeter approach_meter_;                      // the arm of the previous step against today's obstacles
+  std::vector<geometry::PlacedShape> previous_arm_W_;  // the arm's shapes at the previous step
+  std::vector<LatencyTracker> trackers_;               // one per obstacle
 };
 
 }  // namespace veer::sim

@@ -99,6 +99,7 @@ std::string replay_json(const Scenario& scenario, const Report& report, std::spa
     }
     if (std::isfinite(f.clearance_true)) j["clearance_true"] = f.clearance_true;
     j["decision"] = action_name(f.decision);
+    j["reason"] = avoidance::to_string(f.reason);
     if (options.timing) j["cycle_ms"] = f.cycle_ms;
     list.push_back(std::move(j));
   }

@@ -41,6 +41,7 @@ void ReplayRecorder::record(const CapturedFrame& frame, const perception::Obstac
   f.closest = decision.closest ? decision.closest : perceived_closest(collision_, frame.arm_W, set);
   f.clearance_true = frame.clearance_true;
   f.decision = decision.action;
+  f.reason = decision.reason;
   f.cycle_ms = 1e3 * cycle_s;
   frames_.push_back(std::move(f));
 }

@@ -82,10 +82,12 @@ nlohmann::json detail::report_document(const Report& r, const ReportJsonOptions&
   j["min_clearance_link"] = r.min_clearance_link;
   j["min_clearance_obstacle"] = r.min_clearance_obstacle;
   j["time_below_safe_s"] = r.time_below_safe_s;
+  j["time_approaching_below_safe_s"] = r.time_approaching_below_safe_s;
   j["min_static_clearance"] = number(r.min_static_clearance);
   j["reached_goal"] = r.reached_goal;
   j["time_to_goal"] = number(r.time_to_goal);
   j["planned_time_to_goal"] = number(r.planned_time_to_goal);
+  j["time_ratio"] = number(r.time_ratio);
   j["final_goal_distance"] = number(r.final_goal_distance);
   j["inexact_ground_truth"] = r.inexact_ground_truth;
   j["replans"] = r.replans;
@@ -93,6 +95,18 @@ nlohmann::json detail::report_document(const Report& r, const ReportJsonOptions&
   j["slowdowns"] = r.slowdowns;
   j["rejected_decisions"] = r.rejected_decisions;
   j["time_stopped_s"] = r.time_stopped_s;
+  j["max_joint_acceleration_rad_s2"] = r.max_joint_acceleration_rad_s2;
+  j["max_joint_jerk_rad_s3"] = r.max_joint_jerk_rad_s3;
+  j["max_tracking_error_rad"] = r.max_tracking_error_rad;
+  const avoidance::Separation& sp = r.separation_at_closest;
+  j["separation_at_closest"] = {{"clearance_m", number(r.separation_clearance_m)},
+                                {"obstacle_travel_m", sp.obstacle_travel_m},
+                                {"reaction_travel_m", sp.reaction_travel_m},
+                                {"stopping_m", sp.stopping_m},
+                                {"intrusion_m", sp.intrusion_m},
+                                {"total_m", sp.total_m},
+                                {"reaction_time_s", sp.reaction_time_s},
+                                {"stopping_time_s", sp.stopping_time_s}};
   j["predicted_collisions"] = r.predicted_collisions;
   j["frames"] = r.frames;
   j["frames_skipped"] = r.frames_skipped;

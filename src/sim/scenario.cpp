@@ -1,6 +1,7 @@
 #include "veer/sim/scenario.hpp"
 
 #include <numbers>
+#include <span>
 
 namespace veer::sim {
 
@@ -17,5 +18,17 @@ perception::CameraModel ScenarioCamera::model() const {
 }
 
 Eigen::Isometry3d ScenarioCamera::pose() const { return perception::look_at(position, look_at); }
+
+PlantLimits plant_limits(const Scenario& s) {
+  const int dof = s.robot.chain.dof();
+  PlantLimits limits;
+  const std::span<const double> v = s.robot.chain.velocity_limits();
+  limits.max_velocity = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  limits.max_acceleration =
+      s.max_acceleration.size() == dof ? s.max_acceleration : Eigen::VectorXd::Constant(dof, kDefaultMaxAcceleration);
+  limits.max_jerk = s.max_jerk.size() == dof ? s.max_jerk : Eigen::VectorXd::Constant(dof, kDefaultMaxJerk);
+  limits.tracking_time_constant_s = s.tracking_time_constant_s;
+  return limits;
+}
 
 }  // namespace veer::sim

@@ -28,7 +28,20 @@ constexpr double kResolution = 0.01;
 using test_scene::arm;
 
 // Generous planning budget: sanitizer builds are slow, and the planner stops at its first solution anyway.
+// The stage tests see each stage alone: no latency, and speed and separation monitoring off (it has its own
+// tests below, SeparationMonitoring.*).
 ControllerConfig test_config() {
+  ControllerConfig c;
+  c.plan_budget_s = 5.0;
+  c.deadline_s = 0.0;
+  c.ssm = false;
+  c.camera_latency_s = 0.0;
+  c.command_latency_s = 0.0;
+  return c;
+}
+
+// The settings as shipped (monitoring on, latencies on), deterministic.
+ControllerConfig ssm_config() {
   ControllerConfig c;
   c.plan_budget_s = 5.0;
   c.deadline_s = 0.0;
@@ -442,6 +455,115 @@ TEST(Controller, RefusesInvalidSettings) {
   ControllerConfig config;
   config.stop_distance_m = 0.2;  // above the safe distance
   EXPECT_THROW(Controller(f.robot, {}, config), veer::InputError);
+}
+
+// A still obstacle ahead of the hand, seen in two frames (so that its speed is measured: 0), at a clearance of
+// `gap` metres from the arm's padded shapes.
+struct StillObstacleAhead {
+  StillObstacleAhead(const Fixture& f, double s_obstacle) : box(f.cube_at(s_obstacle, 0.06)) {
+    first = test::make_obstacles(std::span(&box, 1), kResolution);
+    second = test::make_obstacles(std::span(&box, 1), kResolution);
+    first.timestamp_s = 0.0;
+    second.timestamp_s = 1.0 / 30.0;
+  }
+  test::VoxelBox box;
+  perception::ObstacleSet first, second;
+};
+
+// The arm moving along the path at speed `sdot` (rad/s) at arc length s, time t.
+Decision moving_step(Controller& c, const planning::JointPath& path, double s, double sdot,
+                     const perception::ObstacleSet* set, double t) {
+  Step st(path, s, set, t);
+  const std::optional<planning::PathPosition> here = path.find_position_at(s);
+  const VectorXd u = (path.waypoint(here->segment + 1) - path.waypoint(here->segment)).normalized();
+  st.qdot = u * sdot;
+  st.input.nominal_path_speed = sdot;
+  return c.step(st.input);
+}
+
+TEST(SeparationMonitoring, KeepsTheProtectiveSeparationOnTopOfTheSafeDistanceWhenClosingIn) {
+  Fixture f;
+  const double s = 0.3;
+  double previous_factor = 1.0;
+  int limited = 0;
+  // The same still obstacle ever closer ahead: the allowed speed falls, and where it binds the protective
+  // separation at that speed uses up exactly the clearance beyond the safe distance.
+  for (double ahead : {1.2, 1.0, 0.85, 0.7, 0.6}) {
+    const StillObstacleAhead o(f, s + ahead);
+    Controller c(f.robot, {}, ssm_config());
+    (void)moving_step(c, f.path, s, 1.5, &o.first, 0.02);
+    const Decision d = moving_step(c, f.path, s, 1.5, &o.second, 0.02 + 1.0 / 30.0);
+    ASSERT_TRUE(d.closest.has_value()) << "ahead " << ahead;
+    const double factor = d.action == Action::kStop ? 0.0 : d.speed_factor;
+    EXPECT_LE(factor, previous_factor + 1e-12) << "ahead " << ahead;
+    previous_factor = factor;
+    const ControllerConfig& cfg = c.config();
+    // Every term as the formula has it: the obstacle is still, the arm closes in.
+    EXPECT_EQ(d.separation.obstacle_travel_m, 0.0) << "ahead " << ahead;
+    EXPECT_EQ(d.separation.intrusion_m, cfg.intrusion_distance_m);
+    EXPECT_NEAR(d.separation.reaction_time_s, 0.02 + cfg.command_latency_s + cfg.control_period_s, 1e-9);
+    EXPECT_NEAR(d.separation.total_m,
+                d.separation.obstacle_travel_m + d.separation.reaction_travel_m + d.separation.stopping_m +
+                    d.separation.intrusion_m,
+                1e-12);
+    if (d.reason == Reason::kSeparation && d.action == Action::kScaleSpeed) {
+      ++limited;
+      EXPECT_GT(factor, 0.0);
+      EXPECT_LT(factor, 1.0);
+      EXPECT_NEAR(d.closest->distance - d.separation.total_m, cfg.safe_distance_m, 1e-6) << "ahead " << ahead;
+    } else if (d.reason != Reason::kSeparation) {
+      EXPECT_GE(d.closest->distance - d.separation.total_m, cfg.safe_distance_m - 1e-9) << "ahead " << ahead;
+    }
+  }
+  EXPECT_GE(limited, 1);
+  EXPECT_LT(previous_factor, 1.0);
+}
+
+TEST(SeparationMonitoring, AnObstacleOfUnknownSpeedCountsAsAPersonWalking) {
+  Fixture f;
+  const double s = 0.3;
+  const StillObstacleAhead o(f, s + 0.7);
+  Controller first_look(f.robot, {}, ssm_config());
+  const Decision unknown = moving_step(first_look, f.path, s, 0.6, &o.first, 0.02);  // one frame: speed unknown
+  Controller second_look(f.robot, {}, ssm_config());
+  (void)moving_step(second_look, f.path, s, 0.6, &o.first, 0.02);
+  const Decision tracked = moving_step(second_look, f.path, s, 0.6, &o.second, 0.02 + 1.0 / 30.0);
+  const Separation& u = unknown.separation;
+  EXPECT_NEAR(u.obstacle_travel_m, 1.6 * (u.reaction_time_s + u.stopping_time_s), 1e-9);
+  EXPECT_EQ(tracked.separation.obstacle_travel_m, 0.0);
+  EXPECT_GT(u.total_m, tracked.separation.total_m);
+  const double f_unknown = unknown.action == Action::kStop ? 0.0 : unknown.speed_factor;
+  const double f_tracked = tracked.action == Action::kStop ? 0.0 : tracked.speed_factor;
+  EXPECT_LT(f_unknown, f_tracked);
+}
+
+TEST(SeparationMonitoring, AnArmMovingAwayIsNotHeldBack) {
+  Fixture f;
+  // The obstacle behind the hand: the arm's motion opens the clearance, whatever the separation says.
+  const double s = 0.5;
+  const StillObstacleAhead o(f, s - 0.25);
+  Controller c(f.robot, {}, ssm_config());
+  (void)moving_step(c, f.path, s, 0.6, &o.first, 0.02);
+  const Decision d = moving_step(c, f.path, s, 0.6, &o.second, 0.02 + 1.0 / 30.0);
+  EXPECT_NE(d.reason, Reason::kSeparation);
+  EXPECT_NE(d.action, Action::kStop);
+}
+
+TEST(SeparationMonitoring, DecidesForTheArmWhereItWillBeWhenTheCommandActs) {
+  Fixture f;
+  const test::VoxelBox block = f.cube_at(0.6, 0.08);
+  const auto set = test::make_obstacles(std::span(&block, 1), kResolution);
+  ControllerConfig config = test_config();
+  config.command_latency_s = 0.05;
+  Controller c(f.robot, {}, config);
+  Step st(f.path, 0.3, &set);
+  const std::optional<planning::PathPosition> here = f.path.find_position_at(0.3);
+  const VectorXd u = (f.path.waypoint(here->segment + 1) - f.path.waypoint(here->segment)).normalized();
+  st.qdot = u * 0.4;
+  const Decision d = c.step(st.input);
+  ASSERT_EQ(d.action, Action::kNewPath) << avoidance::to_string(d.reason);
+  // The new path starts where the arm will be when it takes the path: 0.05 s on at its velocity.
+  EXPECT_LT((d.path->front() - (st.q + 0.05 * st.qdot)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 }  // namespace

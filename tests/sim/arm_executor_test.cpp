@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -14,14 +15,14 @@ namespace {
 Scenario crossing() { return io::read_scenario_file(test::source_file("data/scenarios/crossing.yaml")); }
 
 ArmExecutor executor_for(const Scenario& s) {
-  return ArmExecutor(s.robot.chain, planning::JointPath(s.waypoints), s.max_acceleration, s.speed_scale);
+  return ArmExecutor(s.robot.chain, planning::JointPath(s.waypoints), plant_limits(s), s.speed_scale);
 }
 
 // The scenario's undisturbed motion, built directly (the reference the executor must reproduce).
 planning::TimeParameterization undisturbed(const Scenario& s) {
   const planning::JointMotionLimits limits{
       Eigen::Map<const Eigen::VectorXd>(s.robot.chain.velocity_limits().data(), s.robot.chain.dof()),
-      s.max_acceleration};
+      plant_limits(s).max_acceleration};
   return planning::TimeParameterization(planning::JointPath(s.waypoints), limits, s.speed_scale);
 }
 
@@ -32,15 +33,36 @@ Decision with_action(Action action, double speed_factor = 1.0) {
   return d;
 }
 
+TEST(ArmExecutor, TheArmTracksItsCommandWithinThePlantLimits) {
+  const Scenario s = crossing();
+  ArmExecutor arm = executor_for(s);
+  const PlantLimits limits = plant_limits(s);
+  arm.apply(with_action(Action::kStop, 0.0), 0.8);  // a stop at full speed: the arm brakes
+  double worst_error = 0.0;
+  for (double t = 0.01; t < 3.0; t += 0.01) {
+    arm.advance_to(t);
+    const planning::TrajectoryPoint p = arm.state();
+    for (Eigen::Index j = 0; j < p.q.size(); ++j) {
+      ASSERT_LE(std::abs(p.qdot[j]), limits.max_velocity[j] + 1e-9) << "t " << t;
+      ASSERT_LE(std::abs(p.qddot[j]), limits.max_acceleration[j] + 1e-9) << "t " << t;
+    }
+    worst_error = std::max(worst_error, (p.q - arm.trajectory().state_at(t).q).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LE(arm.plant().max_abs_jerk(), limits.max_jerk.maxCoeff() + 1e-9);
+  EXPECT_GT(worst_error, 0.0);   // a real arm lags its command
+  EXPECT_LT(worst_error, 0.05);  // by little
+  EXPECT_LT((arm.state().q - arm.trajectory().state_at(3.0).q).cwiseAbs().maxCoeff(), 1e-4);  // and settles on it
+}
+
 TEST(ArmExecutor, FollowsTheScenarioPathUntilADecisionChangesIt) {
   const Scenario s = crossing();
   ArmExecutor arm = executor_for(s);
   const planning::TimeParameterization reference = undisturbed(s);
   for (double t : {0.0, 0.3, 1.1, reference.end_time()}) {
-    EXPECT_EQ(arm.state_at(t).q, reference.state_at(t).q) << "t " << t;
+    EXPECT_EQ(arm.trajectory().state_at(t).q, reference.state_at(t).q) << "t " << t;
   }
   arm.apply(Decision(), 0.5);  // follow while following: nothing changes
-  EXPECT_EQ(arm.state_at(1.1).q, reference.state_at(1.1).q);
+  EXPECT_EQ(arm.trajectory().state_at(1.1).q, reference.state_at(1.1).q);
   EXPECT_FALSE(arm.stopping());
   EXPECT_EQ(arm.counts().stops + arm.counts().slowdowns + arm.counts().replans, 0);
 }
@@ -53,12 +75,12 @@ TEST(ArmExecutor, StopBrakesAsTheRetimedPathAndCountsOnce) {
   EXPECT_TRUE(arm.stopping());
   EXPECT_EQ(arm.counts().stops, 1);
   const planning::TimeParameterization stop = undisturbed(s).retimed(0.5, 0.0);
-  EXPECT_EQ(arm.state_at(stop.end_time() + 1.0).q, stop.state_at(stop.end_time()).q);
+  EXPECT_EQ(arm.trajectory().state_at(stop.end_time() + 1.0).q, stop.state_at(stop.end_time()).q);
   // Follow resumes from where the arm rests, at the scenario's speed: it reaches the goal.
   arm.apply(Decision(), stop.end_time());
   EXPECT_FALSE(arm.stopping());
   EXPECT_TRUE(arm.trajectory().reaches_goal());
-  EXPECT_LT((arm.state_at(arm.trajectory().end_time()).q - s.goal()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((arm.trajectory().state_at(arm.trajectory().end_time()).q - s.goal()).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(ArmExecutor, CountsASlowdownOnlyWhenTheSpeedDrops) {
@@ -66,13 +88,13 @@ TEST(ArmExecutor, CountsASlowdownOnlyWhenTheSpeedDrops) {
   ArmExecutor arm = executor_for(s);
   arm.apply(with_action(Action::kScaleSpeed, 1.0), 0.1);  // full speed while nominal: nothing to do
   EXPECT_EQ(arm.counts().slowdowns, 0);
-  const Eigen::VectorXd before = arm.state_at(0.2).q;
+  const Eigen::VectorXd before = arm.trajectory().state_at(0.2).q;
   arm.apply(with_action(Action::kScaleSpeed, 0.5), 0.2);
   EXPECT_EQ(arm.counts().slowdowns, 1);
-  EXPECT_LT((arm.state_at(0.2).q - before).cwiseAbs().maxCoeff(), 1e-12);  // continuous in position
+  EXPECT_LT((arm.trajectory().state_at(0.2).q - before).cwiseAbs().maxCoeff(), 1e-12);  // continuous in position
   // The retimed motion of the reference at half the scenario's speed.
   const planning::TimeParameterization half = undisturbed(s).retimed(0.2, 0.5 * s.speed_scale);
-  EXPECT_EQ(arm.state_at(0.9).q, half.state_at(0.9).q);
+  EXPECT_EQ(arm.trajectory().state_at(0.9).q, half.state_at(0.9).q);
   arm.apply(with_action(Action::kScaleSpeed, 0.5), 0.3);   // the same factor: nothing changes
   arm.apply(with_action(Action::kScaleSpeed, 0.75), 0.4);  // faster: not a slowdown
   EXPECT_EQ(arm.counts().slowdowns, 1);
@@ -83,22 +105,24 @@ TEST(ArmExecutor, CountsASlowdownOnlyWhenTheSpeedDrops) {
   EXPECT_EQ(arm.counts().slowdowns, 3);
   EXPECT_FALSE(arm.stopping());
   const double rest = arm.trajectory().end_time();
-  EXPECT_EQ(arm.state_at(rest).qdot.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(arm.trajectory().state_at(rest).qdot.cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(ArmExecutor, TakesANewPathFromTheArmAndRefusesOneThatStartsElsewhere) {
   const Scenario s = crossing();
   ArmExecutor arm = executor_for(s);
-  const Eigen::VectorXd here = arm.state_at(0.5).q;
+  arm.advance_to(0.5);
+  const Eigen::VectorXd here = arm.state().q;  // the arm, a little behind its command
   Decision home = with_action(Action::kNewPath);
   home.path = planning::JointPath({here, s.waypoints.front()});
   arm.apply(home, 0.5);
   EXPECT_EQ(arm.counts().replans, 1);
   EXPECT_EQ(arm.counts().rejected_decisions, 0);
-  EXPECT_EQ(arm.state_at(0.5).q, here);
-  EXPECT_EQ(arm.state_at(arm.trajectory().end_time()).q, s.waypoints.front());
+  EXPECT_EQ(arm.trajectory().state_at(0.5).q, here);
+  EXPECT_EQ(arm.trajectory().state_at(arm.trajectory().end_time()).q, s.waypoints.front());
 
-  Eigen::VectorXd elsewhere = arm.state_at(0.6).q;
+  arm.advance_to(0.6);
+  Eigen::VectorXd elsewhere = arm.state().q;
   elsewhere[0] += 10.0 * kPathStartTolerance;
   Decision wrong = with_action(Action::kNewPath);
   wrong.path = planning::JointPath({elsewhere, s.goal()});
@@ -116,7 +140,7 @@ TEST(ArmExecutor, TakesANewPathFromTheArmAndRefusesOneThatStartsElsewhere) {
 TEST(ArmExecutor, FollowsANewPathAtItsOwnSpeedScaleUntilTheNextOne) {
   const Scenario s = crossing();
   ArmExecutor arm = executor_for(s);
-  const Eigen::VectorXd here = arm.state_at(0.0).q;
+  const Eigen::VectorXd here = arm.trajectory().state_at(0.0).q;
   Decision fast = with_action(Action::kNewPath);
   fast.path = planning::JointPath({here, s.goal()});
   fast.path_speed_scale = 1.0;
@@ -124,7 +148,7 @@ TEST(ArmExecutor, FollowsANewPathAtItsOwnSpeedScaleUntilTheNextOne) {
   // From rest the new path starts at rest: the same motion as a parameterisation at full speed from t = 0.
   const planning::JointMotionLimits limits{
       Eigen::Map<const Eigen::VectorXd>(s.robot.chain.velocity_limits().data(), s.robot.chain.dof()),
-      s.max_acceleration};
+      plant_limits(s).max_acceleration};
   const planning::TimeParameterization full(planning::JointPath({here, s.goal()}), limits, 1.0);
   EXPECT_NEAR(arm.trajectory().end_time(), full.end_time(), 1e-12);
 }

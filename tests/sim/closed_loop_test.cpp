@@ -58,9 +58,10 @@ TEST(ClosedLoop, TheBaselineWithoutAvoidanceCollidesInTheCrossingScenario) {
   EXPECT_LT(r.report.first_collision_s, 3.0);
   EXPECT_EQ(r.report.stops, 0);
   EXPECT_EQ(r.report.replans, 0);
-  // Frames at 30 Hz over 3.5 s, the first at t = 0.
-  EXPECT_EQ(r.report.frames, 106);
-  EXPECT_EQ(r.frames.size(), 106u);
+  // Frames exposed at 30 Hz from t = 0 that arrived (camera latency later) within the 3.5 s.
+  const int arrived = static_cast<int>(std::floor((3.5 - s.latency.camera_s) * 30.0 + 1e-9)) + 1;
+  EXPECT_EQ(r.report.frames, arrived);
+  EXPECT_EQ(r.frames.size(), static_cast<std::size_t>(arrived));
   // The pipeline saw the forearm enter: a measured appear latency of a few frames at most.
   EXPECT_FALSE(std::isnan(r.report.appear_latency_s));
   EXPECT_LT(r.report.appear_latency_s, 0.5);
@@ -92,14 +93,17 @@ class StopAt final : public Policy {
 Eigen::VectorXd rest_after_stop(const Scenario& s, double t_apply) {
   const planning::JointMotionLimits limits{
       Eigen::Map<const Eigen::VectorXd>(s.robot.chain.velocity_limits().data(), s.robot.chain.dof()),
-      s.max_acceleration};
+      plant_limits(s).max_acceleration};
   const planning::TimeParameterization tp(planning::JointPath(s.waypoints), limits, s.speed_scale);
   const planning::TimeParameterization stop = tp.retimed(t_apply, 0.0);
   return stop.state_at(stop.end_time()).q;
 }
 
 TEST(ClosedLoop, ExecutesAStopDecisionAtTheFrameItAnswers) {
+  // The arm tracks its command and settles where the command comes to rest (within the plant's settling).
+  constexpr double kSettled = 1e-5;
   Scenario s = crossing(2.0);
+  s.latency = {0.0, 0.0};
   StopAt policy(0.5);
   const RunResult r = run_closed_loop(s, policy, baseline(), quick(true));
   EXPECT_EQ(r.report.stops, 1);
@@ -107,26 +111,37 @@ TEST(ClosedLoop, ExecutesAStopDecisionAtTheFrameItAnswers) {
   EXPECT_FALSE(r.report.collided);  // the forearm arrives where the arm would have been
   // The frame captured at 0.5 s (frame 15 of 30 Hz) is the first the stop answers.
   const Eigen::VectorXd expected = rest_after_stop(s, 0.5);
-  EXPECT_NEAR(r.report.final_goal_distance, (expected - s.goal()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(r.report.final_goal_distance, (expected - s.goal()).cwiseAbs().maxCoeff(), kSettled);
   // With a fixed processing delay the same decision acts 0.1 s later: the arm gets farther.
   s.delay = {DelayMode::kFixed, 0.1};
   StopAt late(0.5);
   const RunResult d = run_closed_loop(s, late, baseline(), quick());
   const Eigen::VectorXd later = rest_after_stop(s, 0.6);
-  EXPECT_NEAR(d.report.final_goal_distance, (later - s.goal()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(d.report.final_goal_distance, (later - s.goal()).cwiseAbs().maxCoeff(), kSettled);
   EXPECT_LT(d.report.final_goal_distance, r.report.final_goal_distance);
+  // With the camera and command latencies: the frame exposed at 0.44 s (frame 13, at the first control step after
+  // 13 / 30 s) arrives at 0.50 s; the stop it answers reaches the arm the command latency later, at 0.52 s.
+  s.delay = {};
+  s.latency = {0.06, 0.02};
+  StopAt delayed(0.5);
+  const RunResult e = run_closed_loop(s, delayed, baseline(), quick());
+  EXPECT_NEAR(e.report.final_goal_distance, (rest_after_stop(s, 0.52) - s.goal()).cwiseAbs().maxCoeff(), kSettled);
 }
 
 // A scripted policy: at the first frame after `t`, sends the arm back to its start with a new path (or, with
 // `wrong_start`, with a path that does not begin at the arm).
 class ReturnHome final : public Policy {
  public:
-  ReturnHome(double t, Eigen::VectorXd home, bool wrong_start) : t_(t), home_(std::move(home)), wrong_(wrong_start) {}
+  // `command_latency_s`: the path starts where the arm will be when it takes it (its velocity held).
+  ReturnHome(double t, Eigen::VectorXd home, bool wrong_start, double command_latency_s)
+      : t_(t), home_(std::move(home)), wrong_(wrong_start), latency_(command_latency_s) {}
   Decision step(const PolicyInput& in) override {
     Decision d;
     if (in.t_s >= t_ && in.new_frame && !sent_) {
       sent_ = true;
-      Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(in.q.data(), static_cast<Eigen::Index>(in.q.size()));
+      const auto n = static_cast<Eigen::Index>(in.q.size());
+      Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(in.q.data(), n) +
+                          latency_ * Eigen::Map<const Eigen::VectorXd>(in.qdot.data(), n);
       if (wrong_) q[0] += 0.1;
       d.action = Action::kNewPath;
       d.path = planning::JointPath({q, home_});
@@ -138,21 +153,22 @@ class ReturnHome final : public Policy {
   double t_;
   Eigen::VectorXd home_;
   bool wrong_;
+  double latency_;
   bool sent_{false};
 };
 
 TEST(ClosedLoop, FollowsANewPathAndRefusesOneThatDoesNotStartAtTheArm) {
   const Scenario s = crossing(3.0);
-  ReturnHome home(0.5, s.waypoints.front(), false);
+  ReturnHome home(0.5, s.waypoints.front(), false, s.latency.command_s);
   const RunResult r = run_closed_loop(s, home, baseline(), quick());
   EXPECT_EQ(r.report.replans, 1);
   EXPECT_EQ(r.report.rejected_decisions, 0);
   EXPECT_FALSE(r.report.reached_goal);
   // Back at the start: as far from the goal as the start is.
-  EXPECT_NEAR(r.report.final_goal_distance, (s.waypoints.front() - s.goal()).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_NEAR(r.report.final_goal_distance, (s.waypoints.front() - s.goal()).cwiseAbs().maxCoeff(), 1e-5);
 
-  ReturnHome wrong(0.5, s.waypoints.front(), true);
-  const RunResult w = run_closed_loop(s, wrong, baseline(), quick());
+  ReturnHome wrong(0.5, s.waypoints.front(), true, s.latency.command_s);
+  const RunResult w = run_closed_loop(crossing(4.0), wrong, baseline(), quick());
   EXPECT_EQ(w.report.replans, 0);
   EXPECT_EQ(w.report.rejected_decisions, 1);
   EXPECT_EQ(w.report.stops, 1);  // fail safe: the refused path stops the arm ...
@@ -232,22 +248,22 @@ TEST(ClosedLoop, MeasuresAppearAndClearLatencyOnAScriptedScene) {
   // Truth is sampled every control step: the first step after the jump.
   EXPECT_NEAR(o.appear[0].t_true_s, 0.51, 1e-9);
   EXPECT_NEAR(o.clear[0].t_true_s, 1.51, 1e-9);
-  // Without delay the pipeline shows / drops the ball on the next camera frame: within one frame period plus one
-  // control step (frames are captured at control steps).
-  const double frame = 1.0 / 30.0, step = 0.01;
-  EXPECT_GE(r.report.appear_latency_s, 0.0);
-  EXPECT_LE(r.report.appear_latency_s, frame + step + 1e-9);
-  EXPECT_GE(r.report.clear_latency_s, 0.0);
-  EXPECT_LE(r.report.clear_latency_s, frame + step + 1e-9);
+  // Without processing delay the pipeline shows / drops the ball on the next camera frame: within the camera
+  // latency plus one frame period plus one control step (frames are captured at control steps).
+  const double frame = 1.0 / 30.0, step = 0.01, camera = s.latency.camera_s;
+  EXPECT_GE(r.report.appear_latency_s, camera - 1e-9);
+  EXPECT_LE(r.report.appear_latency_s, camera + frame + step + 1e-9);
+  EXPECT_GE(r.report.clear_latency_s, camera - 1e-9);
+  EXPECT_LE(r.report.clear_latency_s, camera + frame + step + 1e-9);
   EXPECT_EQ(r.report.appear_missed, 0);
   // A fixed processing delay of 0.05 s adds itself to both latencies, plus up to one busy cycle that a new
   // frame may have to wait for.
   s.delay = {DelayMode::kFixed, 0.05};
   const RunResult d = run_closed_loop(s, policy, baseline(), quick());
-  EXPECT_GE(d.report.appear_latency_s, 0.05 - 1e-9);
-  EXPECT_LE(d.report.appear_latency_s, 0.05 + 0.05 + frame + step + 1e-9);
-  EXPECT_GE(d.report.clear_latency_s, 0.05 - 1e-9);
-  EXPECT_LE(d.report.clear_latency_s, 0.05 + 0.05 + frame + step + 1e-9);
+  EXPECT_GE(d.report.appear_latency_s, camera + 0.05 - 1e-9);
+  EXPECT_LE(d.report.appear_latency_s, camera + 0.05 + 0.05 + frame + step + 1e-9);
+  EXPECT_GE(d.report.clear_latency_s, camera + 0.05 - 1e-9);
+  EXPECT_LE(d.report.clear_latency_s, camera + 0.05 + 0.05 + frame + step + 1e-9);
   EXPECT_GT(d.report.frames_skipped, 0);  // cycles of 0.05 s cannot keep up with 30 Hz
 }
 

@@ -48,20 +48,40 @@ TEST(FrameScheduler, CapturesEachFrameAtTheFirstControlStepAtOrAfterItsTime) {
 TEST(FrameScheduler, KeepsOnlyTheNewestFrameUntilThePipelineTakesIt) {
   const Shapes w;
   FrameScheduler frames(small_camera(), 7);
-  EXPECT_EQ(frames.take(), nullptr);
+  EXPECT_EQ(frames.take(0.0), nullptr);
   (void)frames.capture(0.0, w.statics, w.obstacles, w.arm, 0.5);
   (void)frames.capture(0.04, w.statics, w.obstacles, w.arm, 0.25);
+  const CapturedFrame* f = frames.take(0.04);
   EXPECT_EQ(frames.skipped(), 1);
-  const CapturedFrame* f = frames.take();
   ASSERT_NE(f, nullptr);
   EXPECT_EQ(f->t_s, 0.04);
   EXPECT_EQ(f->clearance_true, 0.25);
   ASSERT_EQ(f->arm_W.size(), 1u);
   ASSERT_EQ(f->obstacles_W.size(), 1u);
   EXPECT_EQ(f->obstacles_W[0].X_WS.translation(), w.obstacles[0].X_WS.translation());
-  EXPECT_EQ(frames.take(), nullptr);  // taken: no frame waits
+  EXPECT_EQ(frames.take(0.05), nullptr);  // taken: no frame waits
   (void)frames.capture(0.07, w.statics, w.obstacles, w.arm, 0.5);
+  EXPECT_NE(frames.take(0.07), nullptr);
   EXPECT_EQ(frames.skipped(), 1);  // the previous one was taken, so nothing was lost
+}
+
+TEST(FrameScheduler, AFrameArrivesTheCameraLatencyAfterItsExposure) {
+  const Shapes w;
+  FrameScheduler frames(small_camera(), 7, 0.06);
+  // Exposures every 1/30 s; with 60 ms latency two frames are in flight at once and none is lost.
+  std::vector<double> arrivals;
+  for (int k = 0; k <= 30; ++k) {
+    const double t = 0.01 * k;
+    if (frames.due(t)) (void)frames.capture(t, w.statics, w.obstacles, w.arm, 0.5);
+    if (const CapturedFrame* f = frames.take(t)) {
+      EXPECT_NEAR(t - f->t_s, 0.06, 0.01 + 1e-9) << "exposed at " << f->t_s;  // arrives at the first step after
+      arrivals.push_back(f->t_s);
+    }
+  }
+  EXPECT_EQ(frames.skipped(), 0);
+  ASSERT_GE(arrivals.size(), 7u);
+  EXPECT_EQ(arrivals.front(), 0.0);
+  for (std::size_t i = 1; i < arrivals.size(); ++i) EXPECT_GT(arrivals[i], arrivals[i - 1]);  // in order
 }
 
 TEST(FrameScheduler, RendersTheTrueSceneWithEachFramesOwnSeed) {
@@ -76,7 +96,7 @@ TEST(FrameScheduler, RendersTheTrueSceneWithEachFramesOwnSeed) {
     (void)frames.capture(0.1 * static_cast<double>(i), w.statics, w.obstacles, w.arm, 0.5);
     perception::DepthImage expected;
     (void)reference.render(scene, camera.pose(), frame_seed(7, i), expected);
-    const CapturedFrame* f = frames.take();
+    const CapturedFrame* f = frames.take(0.1 * static_cast<double>(i));
     ASSERT_NE(f, nullptr);
     EXPECT_EQ(f->image.width, expected.width);
     EXPECT_EQ(f->image.pixels, expected.pixels) << "frame " << i;

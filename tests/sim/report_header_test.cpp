@@ -24,7 +24,7 @@ TEST(ReportHeader, DescribesTheRunBeforeItsFirstStep) {
   camera.height = 106;
   const planning::JointMotionLimits limits{
       Eigen::Map<const Eigen::VectorXd>(s.robot.chain.velocity_limits().data(), s.robot.chain.dof()),
-      s.max_acceleration};
+      plant_limits(s).max_acceleration};
   const planning::TimeParameterization planned(planning::JointPath(s.waypoints), limits, s.speed_scale);
   const PolicyInfo policy{"scripted", "a test policy", false, nullptr};
   const Report r = report_header(s, policy, camera, planned);

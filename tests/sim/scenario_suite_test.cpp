@@ -31,7 +31,7 @@ std::vector<std::filesystem::path> suite_files() {
 planning::TimeParameterization planned(const Scenario& s) {
   const planning::JointMotionLimits limits{
       Eigen::Map<const Eigen::VectorXd>(s.robot.chain.velocity_limits().data(), s.robot.chain.dof()),
-      s.max_acceleration};
+      plant_limits(s).max_acceleration};
   return planning::TimeParameterization(planning::JointPath(s.waypoints), limits, s.speed_scale);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -27,6 +28,10 @@ struct ControllerInput {
   /// which every writer of a new frame renews; a set refilled by hand (fields written directly) needs new_frame.
   const perception::ObstacleSet* obstacles{nullptr};
   bool new_frame{false};  ///< `obstacles` holds a frame no earlier step has seen
+  /// Arc-length speed (rad/s) the arm has on `path` at its position at speed factor 1 (the task's speed there);
+  /// NaN: not known, taken as the fastest the joint velocity limits allow (speed and separation then assume the
+  /// worst).
+  double nominal_path_speed{std::numeric_limits<double>::quiet_NaN()};
 };
 
 /// Monotonic seconds, used only to time the stages and to enforce ControllerConfig::deadline_s.

@@ -67,6 +67,28 @@ struct ControllerConfig {
   /// A step whose computation took longer than this (`deadline`, s, >= 0, 0 = off) stops the arm: its
   /// answer is late. Measured with the clock given to the controller.
   double deadline_s{0.050};
+  // Speed and separation monitoring (ISO/TS 15066 5.5.4; docs/avoidance.md shows the formula with every term).
+  /// Monitor the protective separation distance (`ssm`): slow down so the arm can always stop before the clearance
+  /// falls below the safe distance, and stop when even that cannot be had while it closes in.
+  bool ssm{true};
+  /// Age of a frame when it reaches the controller (`camera_latency`, s, >= 0): frames are stale only this much
+  /// later than stale_timeout says.
+  double camera_latency_s{0.06};
+  /// Time from a decision to its first effect on the arm (`command_latency`, s, >= 0): the controller decides for
+  /// the arm's state predicted at that time.
+  double command_latency_s{0.02};
+  /// Period of the controller's steps (`control_period`, s, > 0): a decision holds until the next one.
+  double control_period_s{0.01};
+  /// Deceleration every joint can brake with (`braking_deceleration`, rad/s^2, > 0).
+  double braking_deceleration{4.0};
+  /// Jerk limit of that braking (`braking_jerk`, rad/s^3, > 0): the deceleration takes a / j to build up.
+  double braking_jerk{100.0};
+  /// Speed of an obstacle whose speed is not known yet (`obstacle_speed`, m/s, >= 0): ISO 13855's 1.6 m/s for a
+  /// person walking.
+  double unknown_obstacle_speed_mps{1.6};
+  /// C of ISO/TS 15066 (`intrusion_distance`, m, >= 0): how far a body part may reach past its perceived hull.
+  double intrusion_distance_m{0.02};
+
   /// Samples a path check may spend (`max_path_checks`, > 0) before it counts as unproven (a collision).
   int max_path_checks{20000};
 

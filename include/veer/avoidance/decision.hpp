@@ -37,6 +37,9 @@ enum class Reason {
   kLocalGoalBlocked,  ///< a collision is predicted and no clear configuration follows it on the path (stop, wait)
   kNoLocalPath,       ///< a collision is predicted and no local path was found within the budget (stop)
   kDeadlineOverrun,   ///< the step took longer than the deadline: its answer is late (stop)
+  /// Speed and separation monitoring: at full speed the arm could not stop before the clearance fell below the safe
+  /// distance (scale speed), or not even at rest would it keep the protective separation while closing in (stop).
+  kSeparation,
 };
 
 /// Name of a reason, snake_case, e.g. "local_goal_blocked".
@@ -50,6 +53,18 @@ struct ClosestPair {
   int obstacle{-1};      ///< index into the ObstacleSet's obstacles
   Eigen::Vector3d p_arm_W{Eigen::Vector3d::Zero()};       ///< witness point on the padded link shape
   Eigen::Vector3d p_obstacle_W{Eigen::Vector3d::Zero()};  ///< witness point on the grown hull
+};
+
+/// The protective separation distance of speed and separation monitoring (ISO/TS 15066 5.5.4) at the step's
+/// closest pair and speed factor: S_p = S_h + S_r + S_s + C, metres and seconds (all 0 when nothing was monitored).
+struct Separation {
+  double obstacle_travel_m{0.0};  ///< S_h = v_h (T_r + T_s)
+  double reaction_travel_m{0.0};  ///< S_r = v_r T_r
+  double stopping_m{0.0};         ///< S_s, the arm's braking distance at the speed factor
+  double intrusion_m{0.0};        ///< C
+  double total_m{0.0};            ///< S_p, to keep on top of the safe distance
+  double reaction_time_s{0.0};    ///< T_r
+  double stopping_time_s{0.0};    ///< T_s
 };
 
 /// The first collision the path check predicted on the path ahead.
@@ -98,6 +113,7 @@ struct Decision {
   bool replan_attempted{false};                 ///< a local re-plan ran this step
   std::optional<ReplanProblem> replan;          ///< when replan_attempted: what it had to solve
   StageTimes times;                             ///< per-stage compute times
+  Separation separation;                        ///< speed and separation monitoring's terms this step
   /// Times the step's last-resort catch has fired since the controller was made, this step included: a step
   /// whose callees threw (they are meant to return statuses) answers a stop with Reason::kInvalidState. 0 in a
   /// healthy run.

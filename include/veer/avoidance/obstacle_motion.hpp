@@ -27,6 +27,9 @@ class ObstacleTracker {
   std::span<const Eigen::Vector3d> update(const perception::ObstacleSet& set);
   /// The velocities of the last update().
   [[nodiscard]] std::span<const Eigen::Vector3d> velocities() const { return velocities_; }
+  /// Per obstacle of the last update(): 1 when it was matched to the previous frame (its velocity is measured),
+  /// 0 when it is new (its velocity is not known).
+  [[nodiscard]] std::span<const char> tracked() const { return tracked_; }
   /// Largest speed of the last update() (m/s), 0 without obstacles.
   [[nodiscard]] double max_speed() const;
   /// Forgets the previous frame (the next update() starts with zero velocities).
@@ -39,6 +42,7 @@ class ObstacleTracker {
   std::vector<Eigen::Vector3d> previous_centroids_;
   std::vector<Eigen::Vector3d> previous_velocities_;
   std::vector<Eigen::Vector3d> velocities_;
+  std::vector<char> tracked_;
 };
 
 /// Where the obstacles may be within the next `horizon_s` seconds: each obstacle moving faster than

@@ -38,8 +38,11 @@ struct Decision : avoidance::Decision {
   explicit Decision(avoidance::Decision decision) : avoidance::Decision(std::move(decision)) {}
 };
 
-/// Largest max-norm distance (rad) between a new path's first waypoint and the current configuration.
-inline constexpr double kPathStartTolerance = 1e-6;
+/// Largest max-norm distance (rad) between a new path's first waypoint and the arm's configuration when the path
+/// takes effect. A policy decides on the state it predicts for the time its command acts (the command latency
+/// later); the arm starts the path from where it really is, so the first edge is off the checked one by at most
+/// this much.
+inline constexpr double kPathStartTolerance = 0.005;
 
 /// Everything a policy sees at one control step. References are valid during the step() call only.
 struct PolicyInput {
@@ -51,6 +54,8 @@ struct PolicyInput {
   /// says whether the frame was usable); nullptr before the first frame has been processed.
   const perception::ObstacleSet* obstacles{nullptr};
   bool new_frame{false};  ///< `obstacles` comes from a frame that no earlier step has seen
+  /// Arc-length speed (rad/s) the arm has on the trajectory's path at speed factor 1 where it is now.
+  double nominal_path_speed{0.0};
 };
 
 /// The decision-maker of the closed loop, stepped once per control step (deterministically: same inputs, same

@@ -24,7 +24,8 @@ struct ReplayFrame {
   std::optional<ClosestPair> closest;
   double clearance_true{0.0};        ///< m, ground truth at t_s (+inf when there is no obstacle: written as null)
   Action decision{Action::kFollow};  ///< the decision of the cycle that processed this frame
-  double cycle_ms{0.0};              ///< that cycle's compute time, ms (pipeline + policy)
+  avoidance::Reason reason{avoidance::Reason::kClear};  ///< why (avoidance::to_string names it)
+  double cycle_ms{0.0};                                 ///< that cycle's compute time, ms (pipeline + policy)
 };
 
 /// The replay format's name of an action (docs/replay-format.md, `frames[].decision`): "follow", "replan",

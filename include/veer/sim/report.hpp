@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "veer/avoidance/decision.hpp"
 #include "veer/sim/ground_truth.hpp"
 
 namespace veer::sim {
@@ -68,19 +69,31 @@ struct Report {
   std::string min_clearance_link;      ///< link carrying the arm shape of that pair
   std::string min_clearance_obstacle;  ///< obstacle of that pair
   double time_below_safe_s{0.0};       ///< total time with true clearance below safe_distance
-  double min_static_clearance{kNaN};   ///< m, smallest true distance between the arm and the static shapes
-  bool reached_goal{false};            ///< the arm got within 1e-3 rad (max-norm) of the goal
-  double time_to_goal{kNaN};           ///< s, first time it did
-  double planned_time_to_goal{kNaN};   ///< s, the global path's duration at the scenario's speed, undisturbed
-  double final_goal_distance{kNaN};    ///< rad, max-norm distance to the goal at the end of the run
-  bool inexact_ground_truth{false};    ///< some distance was only bounded (lower bound used)
+  /// Total time with true clearance below safe_distance while the arm's own motion closed it faster than 1 mm/s
+  /// (the clearance change of the arm's step, obstacles held where they are): the speed and separation promise is
+  /// that this stays 0.
+  double time_approaching_below_safe_s{0.0};
+  double min_static_clearance{kNaN};  ///< m, smallest true distance between the arm and the static shapes
+  bool reached_goal{false};           ///< the arm got within 1e-3 rad (max-norm) of the goal
+  double time_to_goal{kNaN};          ///< s, first time it did
+  double planned_time_to_goal{kNaN};  ///< s, the global path's duration at the scenario's speed, undisturbed
+  double time_ratio{kNaN};            ///< time_to_goal / planned_time_to_goal (NaN: goal not reached)
+  double final_goal_distance{kNaN};   ///< rad, max-norm distance to the goal at the end of the run
+  bool inexact_ground_truth{false};   ///< some distance was only bounded (lower bound used)
 
   // Decisions (as executed).
-  int replans{0};               ///< new paths taken
-  int stops{0};                 ///< times the arm was told to stop while it was not stopping already
-  int slowdowns{0};             ///< times the speed was scaled down from the full scenario speed
-  int rejected_decisions{0};    ///< decisions the simulator refused (e.g. a new path away from the arm): it stopped
-  double time_stopped_s{0.0};   ///< total time under a stop decision
+  int replans{0};              ///< new paths taken
+  int stops{0};                ///< times the arm was told to stop while it was not stopping already
+  int slowdowns{0};            ///< times the speed was scaled down from the full scenario speed
+  int rejected_decisions{0};   ///< decisions the simulator refused (e.g. a new path away from the arm): it stopped
+  double time_stopped_s{0.0};  ///< total time under a stop decision
+  double max_joint_acceleration_rad_s2{0.0};  ///< largest |joint acceleration| the simulated arm executed
+  double max_joint_jerk_rad_s3{0.0};          ///< largest |joint jerk| the simulated arm executed
+  double max_tracking_error_rad{0.0};         ///< largest |joint position - command| (the plant's lag)
+  /// Speed and separation monitoring at the step where the controller measured its smallest clearance (the
+  /// decision's terms; all 0 for a policy that does not monitor).
+  double separation_clearance_m{kNaN};
+  avoidance::Separation separation_at_closest;
   int predicted_collisions{0};  ///< steps whose decision reported a collision ahead
 
   // Perception and compute.

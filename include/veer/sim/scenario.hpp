@@ -14,6 +14,7 @@
 #include "veer/planning/local_planner.hpp"
 #include "veer/robot/robot_model.hpp"
 #include "veer/sim/depth_camera_sim.hpp"
+#include "veer/sim/plant_limits.hpp"
 #include "veer/sim/scene.hpp"
 
 namespace veer::sim {
@@ -59,6 +60,14 @@ struct ProcessingDelay {
   double fixed_s{0.0};               ///< seconds per camera cycle for kFixed, >= 0
 };
 
+/// Latencies of the loop, s: a camera frame reaches the pipeline `camera_s` after its exposure, and a decision
+/// starts acting `command_s` after it was made (a joint controller's command latency). Kinect V2-class cameras
+/// deliver 50-100 ms after exposure; joint controllers start 10-30 ms after a command.
+struct Latency {
+  double camera_s{0.06};
+  double command_s{0.02};
+};
+
 /// What a scenario is meant to show; the suite checks runs against it.
 struct ScenarioExpectation {
   /// The goal can be reached without collision (false: e.g. an obstacle that stays on the goal, where the
@@ -94,6 +103,10 @@ struct Scenario {
   std::vector<Eigen::VectorXd> waypoints;
   double speed_scale{0.5};           ///< fraction of the joint velocity limits, (0, 1]
   Eigen::VectorXd max_acceleration;  ///< rad/s^2 per joint, each > 0
+  Eigen::VectorXd max_jerk;          ///< rad/s^3 per joint, each > 0
+  /// Servo lag of the simulated joints behind their command (first-order time constant, s, >= 0; 0 = none).
+  double tracking_time_constant_s{0.0};
+  Latency latency;  ///< camera and command latency
 
   Scene scene;                    ///< static shapes and moving obstacles
   ScenarioCamera camera;          ///< the only way the pipeline sees the obstacles
@@ -120,5 +133,14 @@ struct Scenario {
 /// Baxter-class arms (Rethink's MoveIt configuration allows more), so that braking from full scaled speed takes
 /// well under half a second.
 inline constexpr double kDefaultMaxAcceleration = 4.0;
+
+/// Jerk limit (rad/s^3) given to every joint when a scenario does not set one: the acceleration limit is reached in
+/// 40 ms, as smooth as a position-controlled Baxter-class joint (Baxter's own limit is not published).
+inline constexpr double kDefaultMaxJerk = 100.0;
+
+/// Velocity, acceleration and jerk limits of the scenario's simulated arm: the chain's velocity limits (the URDF's,
+/// or Baxter's published ones for the built-in arms) and the scenario's max_acceleration, max_jerk and tracking
+/// time constant (the defaults above where a vector is empty).
+[[nodiscard]] PlantLimits plant_limits(const Scenario& scenario);
 
 }  // namespace veer::sim

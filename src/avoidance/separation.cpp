@@ -1,0 +1,103 @@
+// Speed and separation monitoring (ISO/TS 15066 5.5.4) in the controller's step: the protective separation
+// distance from the arm's speed toward the closest obstacle, its braking under the plant limits, the latencies and
+// the obstacle's tracked speed, and the largest speed factor that keeps it.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "controller_state.hpp"
+#include "veer/collision/safe_distance.hpp"
+
+namespace veer::avoidance::detail {
+namespace {
+
+// Unit tangent of the path at the arm's position, joint space.
+Eigen::VectorXd tangent_at(const planning::JointPath& path, const planning::PathPosition& here) {
+  const int i = std::clamp(here.segment, 0, std::max(0, path.segment_count() - 1));
+  if (path.segment_count() == 0) return Eigen::VectorXd::Zero(path.dimension());
+  const Eigen::VectorXd d = path.waypoint(i + 1) - path.waypoint(i);
+  const double n = d.norm();
+  return n > 0.0 ? Eigen::VectorXd(d / n) : Eigen::VectorXd::Zero(path.dimension());
+}
+
+// The fastest arc-length speed the velocity limits allow along unit direction u, rad/s.
+double fastest_along(const robot::KinematicChain& chain, const Eigen::VectorXd& u) {
+  double v = std::numeric_limits<double>::infinity();
+  const std::span<const double> limits = chain.velocity_limits();
+  for (Eigen::Index j = 0; j < u.size(); ++j) {
+    if (std::abs(u[j]) > 1e-12) v = std::min(v, limits[static_cast<std::size_t>(j)] / std::abs(u[j]));
+  }
+  return std::isfinite(v) ? v : 0.0;
+}
+
+}  // namespace
+
+Separation separation_terms(const ControllerConfig& config, double factor, const SeparationInputs& in) {
+  Separation t;
+  const double v_robot = std::max(0.0, factor * in.robot_approach_mps);
+  const double ramp_s = config.braking_deceleration / config.braking_jerk;  // deceleration builds up
+  t.reaction_time_s = in.reaction_time_s;
+  t.stopping_time_s = ramp_s + factor * in.fastest_joint_speed / config.braking_deceleration;
+  t.obstacle_travel_m = in.obstacle_approach_mps * (t.reaction_time_s + t.stopping_time_s);
+  t.reaction_travel_m = v_robot * t.reaction_time_s;
+  // Braking: full speed through the ramp, then (at most) linear deceleration to rest.
+  t.stopping_m = v_robot * (ramp_s + 0.5 * (t.stopping_time_s - ramp_s));
+  t.intrusion_m = config.intrusion_distance_m;
+  t.total_m = t.obstacle_travel_m + t.reaction_travel_m + t.stopping_m + t.intrusion_m;
+  return t;
+}
+
+SeparationLimit separation_limit(ControllerContext& c, const ControllerMemory& m, const ControllerInput& in,
+                                 const collision::MonitorResult& closest) {
+  SeparationLimit limit;
+  const ControllerConfig& config = c.config;
+  if (!config.ssm || closest.status != collision::MonitorStatus::kOk || closest.obstacle < 0) return limit;
+  const std::optional<planning::PathPosition> position = c.arm_position(in);
+  if (!position) return limit;
+  SeparationInputs& s = limit.inputs;
+  // The arm's motion at speed factor 1: along the path's tangent at the task's speed.
+  const Eigen::VectorXd u = tangent_at(*in.path, *position);
+  const double nominal = std::isfinite(in.nominal_path_speed) && in.nominal_path_speed >= 0.0
+                             ? in.nominal_path_speed
+                             : fastest_along(c.robot.chain, u);
+  c.qdot_nominal = u * nominal;
+  s.fastest_joint_speed = c.qdot_nominal.cwiseAbs().maxCoeff();
+  const double v_robot = collision::robot_approach_speed(
+      c.robot.chain, c.monitor.link_poses(), closest,
+      std::span<const double>(c.qdot_nominal.data(), static_cast<std::size_t>(c.qdot_nominal.size())));
+  s.robot_approach_mps = std::isfinite(v_robot) ? v_robot : s.fastest_joint_speed;  // unknown: the worst
+  // The obstacle's speed toward the arm: tracked, or a person's when it is new.
+  const auto index = static_cast<std::size_t>(closest.obstacle);
+  const auto tracked = m.tracker.tracked();
+  const auto velocities = m.tracker.velocities();
+  if (index < tracked.size() && tracked[index] != 0 && index < velocities.size()) {
+    s.obstacle_approach_mps = std::max(0.0, collision::obstacle_approach_speed(closest, velocities[index]));
+  } else {
+    s.obstacle_approach_mps = config.unknown_obstacle_speed_mps;
+  }
+  // From the exposure of the data this step sees to the arm's answer to the next decision.
+  s.reaction_time_s = std::max(0.0, in.t_s - m.seen->timestamp_s) + config.command_latency_s + config.control_period_s;
+  s.clearance_m = closest.distance;
+
+  const auto keeps = [&](double f) {
+    return s.clearance_m - separation_terms(config, f, s).total_m >= config.safe_distance_m;
+  };
+  limit.terms = separation_terms(config, 1.0, s);
+  if (s.robot_approach_mps <= 0.0 || keeps(1.0)) return limit;  // not closing in, or safe at full speed
+  if (!keeps(0.0)) {
+    limit.factor = 0.0;
+    limit.terms = separation_terms(config, 0.0, s);
+    return limit;
+  }
+  double lo = 0.0;
+  double hi = 1.0;
+  for (int i = 0; i < 30; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (keeps(mid) ? lo : hi) = mid;
+  }
+  limit.factor = lo;
+  limit.terms = separation_terms(config, lo, s);
+  return limit;
+}
+
+}  // namespace veer::avoidance::detail
