@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <random>
 #include <string>
 #include <utility>
@@ -167,6 +168,9 @@ void check_options(const PlannerOptions& o) {
   if (!std::isfinite(o.range) || o.range < 0.0) {
     throw InputError("local planner: range must be >= 0, got " + std::to_string(o.range));
   }
+  if (!o.wall_clock_budget && o.max_iterations == 0) {
+    throw InputError("local planner: max_iterations must be > 0 without a wall-clock budget (nothing else ends it)");
+  }
   if (o.shortcut_attempts < 0) {
     throw InputError("local planner: shortcut_attempts must be >= 0, got " + std::to_string(o.shortcut_attempts));
   }
@@ -179,9 +183,11 @@ double seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 // random points of the path by a straight motion wherever the motion checker accepts it. Every new
 // edge is checked by the caller's motion checker, so the result is as safe as the planner's path;
 // every accepted change shortens the path (triangle inequality). Ends keep their exact values.
+// Bounded by the waypoints and `attempts`, and by `deadline` when there is one.
 std::vector<Eigen::VectorXd> shortcut(std::vector<Eigen::VectorXd> w, const MotionChecker& motions, CallContext& call,
-                                      int attempts, Clock::time_point deadline) {
-  for (std::size_t i = 1; i + 1 < w.size() && Clock::now() < deadline;) {
+                                      int attempts, std::optional<Clock::time_point> deadline) {
+  const auto in_time = [&deadline] { return !deadline || Clock::now() < *deadline; };
+  for (std::size_t i = 1; i + 1 < w.size() && in_time();) {
     ++call.motion_checks;
     if (motions.is_motion_valid(w[i - 1], w[i + 1])) {
       w.erase(w.begin() + static_cast<std::ptrdiff_t>(i));
@@ -191,7 +197,7 @@ std::vector<Eigen::VectorXd> shortcut(std::vector<Eigen::VectorXd> w, const Moti
   }
   std::mt19937_64 rng(stream_seed(call.seed, 0));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int k = 0; k < attempts && w.size() > 2 && Clock::now() < deadline; ++k) {
+  for (int k = 0; k < attempts && w.size() > 2 && in_time(); ++k) {
     const JointPath path(w);
     double s_a = unit(rng) * path.length();
     double s_b = unit(rng) * path.length();
@@ -286,8 +292,12 @@ struct LocalPlanner::Impl {
   PlanResult plan(const Eigen::VectorXd& start, const Eigen::VectorXd& goal, const StateChecker& states,
                   const MotionChecker& motions, std::uint32_t seed) {
     const Clock::time_point t_begin = Clock::now();
-    const Clock::time_point deadline =
-        t_begin + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_budget_s));
+    // The clock only measures unless the wall-clock budget is on: then it also ends the call.
+    std::optional<Clock::time_point> deadline;
+    if (options.wall_clock_budget) {
+      deadline =
+          t_begin + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_budget_s));
+    }
     call.states = &states;
     call.motions = &motions;
     call.seed = seed;
@@ -343,10 +353,11 @@ struct LocalPlanner::Impl {
     planner->setup();
     std::atomic<std::size_t> iterations{0};
     const std::size_t cap = options.max_iterations;
-    // Stopping rule: the wall-clock deadline or the iteration cap, whichever comes first.
+    // Stopping rule: the iteration cap or the wall-clock deadline (when there is one), whichever comes first.
+    // Evaluated on the planner's thread at each poll (no timer thread), so the count is the planner's work.
     const ob::PlannerTerminationCondition ptc([&] {
       const std::size_t i = ++iterations;
-      return (cap > 0 && i > cap) || Clock::now() >= deadline;
+      return (cap > 0 && i > cap) || (deadline && Clock::now() >= *deadline);
     });
     const Clock::time_point t_plan = Clock::now();
     const ob::PlannerStatus status = planner->solve(ptc);

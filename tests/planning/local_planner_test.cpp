@@ -159,6 +159,51 @@ TEST(LocalPlanner, UnreachableGoalTimesOut) {
   EXPECT_LE(c.iterations, 201u);
 }
 
+// Without the wall-clock budget only work ends a call: a budget of a microsecond, which would end it at once, is
+// ignored; the iteration cap ends the search and the work done is the same on every call.
+TEST(LocalPlanner, WithoutAWallClockBudgetTheIterationCapAloneEndsTheCall) {
+  const BoxWorld world = shell7d();
+  const Eigen::VectorXd a = axis(7, 0, 1.5), b = Eigen::VectorXd::Zero(7);
+  PlannerOptions o;
+  o.wall_clock_budget = false;
+  o.time_budget_s = 1e-6;
+  o.max_iterations = 200;
+  LocalPlanner planner(uniform_bounds(7, 2.0), o);
+  const PlanResult r = planner.plan(a, b, world, world, 7);
+  EXPECT_EQ(r.status, PlanStatus::kTimeout);
+  EXPECT_EQ(r.iterations, 201u) << "200 polls go on, the 201st ends the search";
+  const PlanResult again = planner.plan(a, b, world, world, 7);
+  EXPECT_EQ(again.iterations, r.iterations);
+  EXPECT_EQ(again.samples, r.samples);
+  EXPECT_EQ(again.state_checks, r.state_checks);
+  EXPECT_EQ(again.motion_checks, r.motion_checks);
+  // Nothing else would end it.
+  PlannerOptions unbounded = o;
+  unbounded.max_iterations = 0;
+  EXPECT_THROW(LocalPlanner(uniform_bounds(7, 2.0), unbounded), InputError);
+}
+
+// A solved call shortcuts with all its attempts, not with what a budget left: the same path as under a generous
+// wall-clock budget.
+TEST(LocalPlanner, WithoutAWallClockBudgetShortcuttingUsesAllItsAttempts) {
+  const BoxWorld world = wall2d();
+  const Eigen::VectorXd a = Eigen::Vector2d(-0.8, 0.0), b = Eigen::Vector2d(0.8, 0.0);
+  PlannerOptions work;
+  work.wall_clock_budget = false;
+  work.time_budget_s = 1e-9;
+  work.max_iterations = 100000;
+  PlannerOptions generous = work;
+  generous.wall_clock_budget = true;
+  generous.time_budget_s = 30.0;
+  const PlanResult w = LocalPlanner(uniform_bounds(2, 1.0), work).plan(a, b, world, world, 3);
+  const PlanResult g = LocalPlanner(uniform_bounds(2, 1.0), generous).plan(a, b, world, world, 3);
+  expect_solution(w, a, b, world, 1e-3, "work budget");
+  ASSERT_EQ(g.status, PlanStatus::kSolved);
+  EXPECT_FALSE(w.direct);
+  EXPECT_EQ(w.path->waypoints(), g.path->waypoints());
+  EXPECT_EQ(w.motion_checks, g.motion_checks);
+}
+
 TEST(LocalPlanner, InvalidStartAndGoalAreReportedNotThrown) {
   const BoxWorld world = block7d();
   LocalPlanner planner(uniform_bounds(7, 2.0));

@@ -25,11 +25,16 @@ struct PlannerOptions {
   /// OMPL geometric planner by name: RRTConnect (default), RRT, RRTstar, BiTRRT, LazyRRT, PRM,
   /// LazyPRM, KPIECE1, BKPIECE1, LBKPIECE1, EST, BiEST, SBL (see available_planners()).
   std::string planner{"RRTConnect"};
-  /// Wall-clock budget of one plan() call (planning + shortcutting), s, > 0.
+  /// Wall-clock budget of one plan() call (planning + shortcutting), s, > 0; used only while
+  /// wall_clock_budget is on.
   double time_budget_s{0.020};
   /// Cap on planner iterations (termination-condition polls), 0 = none. A cap that binds before
   /// the time budget makes the outcome independent of the machine's speed.
   std::size_t max_iterations{0};
+  /// The time budget applies. Off, only work ends a call: max_iterations (then > 0) ends the
+  /// planner and shortcut_attempts the shortcutting, so that a call does the same work with the
+  /// same outcome on any machine and under any load.
+  bool wall_clock_budget{true};
   /// Planner step ("range"), rad; 0 lets OMPL choose (a fifth of the joint box's diagonal).
   double range{0.0};
   /// Random shortcut attempts after a solution is found, >= 0 (each costs one motion check).
@@ -39,7 +44,7 @@ struct PlannerOptions {
 /// Outcome of one plan() call.
 enum class PlanStatus {
   kSolved,        ///< path holds a valid path from start to goal
-  kTimeout,       ///< no path within the time budget or iteration cap (or the problem has none)
+  kTimeout,       ///< no path within the time budget or the iteration cap (or the problem has none)
   kInvalidStart,  ///< start has the wrong size, is not finite, outside the bounds, or invalid
   kInvalidGoal,   ///< same for the goal
 };
@@ -70,8 +75,10 @@ struct PlanResult {
 /// same call with the same seed gives the same path, whatever ran before, when the planner stops
 /// at its first solution before the time budget: RRTConnect, RRT, LazyRRT, EST, BiEST, SBL,
 /// BiTRRT, LazyPRM. RRTstar uses the whole budget and repeats only when max_iterations ends it.
-/// Not guaranteed: KPIECE1, BKPIECE1, LBKPIECE1 (their cell selection draws from a generator
-/// OMPL does not expose) and PRM (it checks for solutions in a second thread).
+/// With wall_clock_budget off nothing reads a clock to decide: the same call and seed give the
+/// same outcome, a timeout included, on any machine. Not guaranteed: KPIECE1, BKPIECE1, LBKPIECE1
+/// (their cell selection draws from a generator OMPL does not expose) and PRM (it checks for
+/// solutions in a second thread).
 ///
 /// A call allocates (OMPL's trees and states), so it belongs to the re-plan branch of a frame,
 /// not to the allocation-free steady state. Not thread-safe: one LocalPlanner per thread. Constructing one sets OMPL's
