@@ -25,6 +25,7 @@ planning::PlannerOptions planner_options(const ControllerConfig& c) {
   o.time_budget_s = c.plan_budget_s;
   o.max_iterations = static_cast<std::size_t>(c.plan_max_iterations);
   o.shortcut_attempts = c.shortcut_attempts;
+  o.wall_clock_budget = c.real_time;
   return o;
 }
 
@@ -217,7 +218,9 @@ Decision Controller::step(const ControllerInput& input) {
     const double t0 = c.clock();
     Decision d = detail::decide(c, m, input);
     d.times.total_s = c.elapsed_since(t0);
-    if (c.config.deadline_s > 0.0 && d.times.total_s > c.config.deadline_s && d.action != Action::kStop) {
+    // Out of real time the clock only measures: nothing it reads changes the decision.
+    if (c.config.real_time && c.config.deadline_s > 0.0 && d.times.total_s > c.config.deadline_s &&
+        d.action != Action::kStop) {
       d = detail::stop(std::move(d), Reason::kDeadlineOverrun);
     }
     d.faults_caught = m.faults_caught;

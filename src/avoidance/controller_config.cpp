@@ -41,6 +41,8 @@ void ControllerConfig::validate(const std::string& where) const {
   check(std::isfinite(plan_region_rad) && plan_region_rad > 0.0, where, "plan_region", "must be > 0");
   check(std::isfinite(plan_budget_s) && plan_budget_s > 0.0, where, "plan_budget", "must be > 0");
   check(plan_max_iterations >= 0, where, "plan_max_iterations", "must be >= 0");
+  check(real_time || plan_max_iterations > 0, where, "plan_max_iterations",
+        "must be > 0 without wall-clock limits (nothing else ends a re-plan)");
   check(shortcut_attempts >= 0, where, "shortcut_attempts", "must be >= 0");
   check(std::isfinite(stale_timeout_s) && stale_timeout_s > 0.0, where, "stale_timeout", "must be > 0");
   check(std::isfinite(deadline_s) && deadline_s >= 0.0, where, "deadline", "must be >= 0");

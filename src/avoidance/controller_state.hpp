@@ -66,7 +66,7 @@ struct ControllerContext {
 
 /// Everything the controller remembers from one step to the next: with the step's input, it determines the
 /// step's decision (the controller is a deterministic state machine; the clock enters only through the
-/// deadline).
+/// wall-clock limits of ControllerConfig::real_time).
 struct ControllerMemory {
   // The newest frame.
   const perception::ObstacleSet* seen{nullptr};   ///< the newest set (measured by the monitor)

@@ -385,6 +385,35 @@ TEST(Controller, DeadlineOverrunStops) {
   EXPECT_GT(d.times.total_s, config.deadline_s);
 }
 
+// Out of real time the clock only measures: a clock that says every step took 10 s and a re-plan budget of a
+// nanosecond change nothing; the work budget alone ends the re-plan. In real time the same settings stop the arm.
+TEST(Controller, OutOfRealTimeTheClockOnlyMeasures) {
+  Fixture f;
+  const test::VoxelBox cube = f.cube_at(0.6, 0.08);
+  const auto set = test::make_obstacles(std::span(&cube, 1), kResolution);
+  ControllerConfig config = test_config();
+  config.deadline_s = 0.05;
+  config.plan_budget_s = 1e-9;
+  config.real_time = false;
+  double now = 0.0;
+  Controller slow(f.robot, {}, config, [&now] { return now += 10.0; });
+  Controller steady(f.robot, {}, config);
+  const Decision d = step_at(slow, f.path, 0.3, &set);
+  const Decision reference = step_at(steady, f.path, 0.3, &set);
+  ASSERT_EQ(d.action, Action::kNewPath) << to_string(d.reason);
+  EXPECT_EQ(d.reason, Reason::kReplanned);
+  EXPECT_GT(d.times.total_s, config.deadline_s) << "the step was timed, and late";
+  ASSERT_TRUE(reference.path.has_value());
+  EXPECT_EQ(d.path->waypoints(), reference.path->waypoints());
+
+  config.real_time = true;
+  Controller hurried(f.robot, {}, config);
+  EXPECT_EQ(step_at(hurried, f.path, 0.3, &set).reason, Reason::kNoLocalPath) << "a nanosecond finds no path";
+  config.plan_budget_s = test_config().plan_budget_s;
+  Controller late(f.robot, {}, config, [&now] { return now += 10.0; });
+  EXPECT_EQ(step_at(late, f.path, 0.3, &set).reason, Reason::kDeadlineOverrun);
+}
+
 TEST(Controller, InvalidRobotStateStops) {
   Fixture f;
   perception::ObstacleSet empty;
@@ -442,6 +471,11 @@ TEST(Controller, RefusesInvalidSettings) {
   ControllerConfig config;
   config.stop_distance_m = 0.2;  // above the safe distance
   EXPECT_THROW(Controller(f.robot, {}, config), veer::InputError);
+  // Out of real time nothing but the iteration cap would end a re-plan.
+  ControllerConfig uncapped;
+  uncapped.real_time = false;
+  uncapped.plan_max_iterations = 0;
+  EXPECT_THROW(Controller(f.robot, {}, uncapped), veer::InputError);
 }
 
 }  // namespace

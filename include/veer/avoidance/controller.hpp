@@ -29,7 +29,7 @@ struct ControllerInput {
   bool new_frame{false};  ///< `obstacles` holds a frame no earlier step has seen
 };
 
-/// Monotonic seconds, used only to time the stages and to enforce ControllerConfig::deadline_s.
+/// Monotonic seconds, used only to time the stages and, in real time, to enforce ControllerConfig::deadline_s.
 using StepClock = std::function<double()>;
 
 /// The system's steady clock in seconds (the default StepClock).
@@ -46,9 +46,9 @@ using StepClock = std::function<double()>;
 /// A deterministic state machine: each step's decision is a function of its input and of the memory earlier steps
 /// left (the frame being measured, the obstacles' tracked velocities, the protective-stop latch, the step aside under
 /// way, the last issued path, a failed re-plan; see src/avoidance/controller_state.hpp). No threads, no I/O, time
-/// comes in with the input; decisions depend on the clock only through the deadline (a deadline of 0 makes them
-/// depend on the inputs and the seed alone). One robot description is shared by all its collision queries. Not
-/// thread-safe.
+/// comes in with the input; decisions depend on the clock only through the wall-clock limits, the deadline and the
+/// re-plan's budget (ControllerConfig::real_time off makes them depend on the inputs and the seed alone). One robot
+/// description is shared by all its collision queries. Not thread-safe.
 class Controller {
  public:
   /// Takes the robot (its collision model's padding is the arm's safety margin), the known static scene (what

@@ -45,11 +45,12 @@ struct ControllerConfig {
   /// by the arm's configuration and the local goal (clipped to the joint limits): local paths stay local,
   /// short and quick to find, instead of wandering through the whole joint space.
   double plan_region_rad{0.5};
-  /// Wall-clock budget of one local re-plan (`plan_budget`, s, > 0).
+  /// Wall-clock budget of one local re-plan (`plan_budget`, s, > 0); applies only in real time.
   double plan_budget_s{0.010};
-  /// Cap on planner iterations (`plan_max_iterations`, >= 0, 0 = none): makes re-plans independent of the
-  /// machine's speed when it binds before the budget.
-  std::int64_t plan_max_iterations{0};
+  /// Work budget of one local re-plan: planner iterations (`plan_max_iterations`, >= 0, 0 = none; > 0 unless
+  /// real_time). The default is about what plan_budget buys on the suite's re-plans (docs/avoidance.md); in real
+  /// time the re-plan ends at whichever budget runs out first.
+  std::int64_t plan_max_iterations{150};
   /// Random shortcut attempts on a local path (`shortcut_attempts`, >= 0).
   int shortcut_attempts{48};
   /// Seed of the re-planner (`seed`): same inputs and seed, same decisions.
@@ -65,10 +66,15 @@ struct ControllerConfig {
   /// No usable frame for longer than this (`stale_timeout`, s, > 0): the data is stale and the arm stops.
   double stale_timeout_s{0.20};
   /// A step whose computation took longer than this (`deadline`, s, >= 0, 0 = off) stops the arm: its
-  /// answer is late. Measured with the clock given to the controller.
+  /// answer is late. Measured with the clock given to the controller; applies only in real time.
   double deadline_s{0.050};
   /// Samples a path check may spend (`max_path_checks`, > 0) before it counts as unproven (a collision).
   int max_path_checks{20000};
+  /// Wall-clock limits apply (the default, for a real arm): plan_budget ends a re-plan and deadline stops a late
+  /// step. Off, only the work budgets bound a step (plan_max_iterations, shortcut_attempts, max_path_checks), so
+  /// that its decision depends on its inputs and the seed alone, on any machine. Not a YAML field: `veer simulate`
+  /// turns it off unless the scenario measures its compute time (`simulate_delay: measured`).
+  bool real_time{true};
 
   /// Throws veer::InputError naming `where` and the field when a value is out of range or the distances are
   /// not ordered stop < safe <= check and stop <= resume.
