@@ -30,10 +30,12 @@ avoidance::ControllerConfig scenario_controller_defaults(const Scenario& s) {
 }
 
 avoidance::ControllerConfig scenario_controller_config(const Scenario& s) {
-  if (s.controller) return *s.controller;
-  const avoidance::ControllerConfig defaults = scenario_controller_defaults(s);
-  defaults.validate(s.source + ": controller");
-  return defaults;
+  avoidance::ControllerConfig c = s.controller ? *s.controller : scenario_controller_defaults(s);
+  // Same scenario and seed, same run: work budgets bound every step, unless the run measures its compute time
+  // (its delays then differ from run to run anyway, and the real-time limits are part of what it shows).
+  c.real_time = s.delay.mode == DelayMode::kMeasured;
+  c.validate(s.source + ": controller");
+  return c;
 }
 
 struct AvoidancePolicy::State {

@@ -17,6 +17,7 @@ veer_add_test(sim_closed_loop_test
   SOURCES ground_truth_test.cpp closed_loop_test.cpp scenario_suite_test.cpp
           avoidance_policy_test.cpp empty_cell_test.cpp arm_executor_test.cpp frame_scheduler_test.cpp
           ground_truth_recorder_test.cpp stage_statistics_test.cpp report_header_test.cpp replay_recorder_test.cpp
+          reproducible_run_test.cpp
   DEPS veer::io veer::sim)
 # The closed loop's stages are private to the layer (src/sim), tested through their headers.
 target_include_directories(sim_closed_loop_test PRIVATE ${PROJECT_SOURCE_DIR}/src/sim)

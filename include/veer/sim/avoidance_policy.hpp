@@ -13,7 +13,9 @@ namespace veer::sim {
 [[nodiscard]] avoidance::ControllerConfig scenario_controller_defaults(const Scenario& scenario);
 
 /// The controller's settings for a scenario: its `controller:` block (Scenario::controller), or else
-/// scenario_controller_defaults().
+/// scenario_controller_defaults(), with ControllerConfig::real_time off unless the scenario's delay is measured:
+/// the work budgets, not the wall clock, bound each step, so that the same scenario and seed give the same run.
+/// Throws veer::InputError naming the scenario's controller block when the settings do not allow that.
 [[nodiscard]] avoidance::ControllerConfig scenario_controller_config(const Scenario& scenario);
 
 /// veer's avoidance controller (avoidance::Controller) driven by the closed loop: each control step hands it the
