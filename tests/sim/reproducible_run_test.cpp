@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "veer/error.hpp"
 #include "veer/io/scenario_file.hpp"
 #include "veer/sim/avoidance_policy.hpp"
 #include "veer/sim/closed_loop.hpp"
@@ -224,6 +225,18 @@ TEST(ReproducibleRun, TheSimulatorTurnsTheWallClockLimitsOffUnlessTheDelayIsMeas
   s.delay.mode = DelayMode::kMeasured;
   EXPECT_TRUE(scenario_controller_config(s).real_time);
   EXPECT_TRUE(avoidance::ControllerConfig{}.real_time) << "real use keeps the real-time limits by default";
+  // Without a cap nothing but the wall clock would end a re-plan: refused, naming the field, unless measured.
+  Scenario uncapped = io::parse_scenario(
+      std::string(default_scenario_yaml()) + "controller: {plan_max_iterations: 0}\n", "x.yaml", ".");
+  try {
+    (void)scenario_controller_config(uncapped);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("x.yaml: controller: plan_max_iterations: must be > 0"), std::string::npos)
+        << e.what();
+  }
+  uncapped.delay.mode = DelayMode::kMeasured;
+  EXPECT_EQ(scenario_controller_config(uncapped).plan_max_iterations, 0);
 }
 
 }  // namespace
