@@ -21,5 +21,6 @@ veer_add_layer(perception
     voxel_obstacles.cpp
     voxel_octree.cpp
     voxeliser.cpp
+    workspace_view.cpp
   PUBLIC_DEPS veer::geometry
   PRIVATE_DEPS Qhull::qhull_r octomap)

@@ -1,7 +1,6 @@
 #include "veer/perception/known_pixel_table.hpp"
 
-#include <algorithm>
-
+#include "crop_interval.hpp"
 #include "veer/perception/depth_projection.hpp"
 #include "veer/perception/static_background.hpp"
 #include "veer/perception/voxel_key.hpp"
@@ -9,22 +8,7 @@
 namespace veer::perception {
 namespace {
 
-// First depth in [first, last] where the monotone test `pred` (false, then true) holds; last + 1
-// if none.
-template <typename Pred>
-int first_true(int first, int last, Pred&& pred) {
-  int n = last - first + 1;
-  while (n > 0) {
-    const int half = n / 2;
-    if (!pred(first + half)) {
-      first += half + 1;
-      n -= half + 1;
-    } else {
-      n = half;
-    }
-  }
-  return first;
-}
+using detail::crop_interval;
 
 // Longest run of static depths tabulated per pixel (bounds the set-up time on a flat wall).
 constexpr int kMaxRun = 2048;
@@ -47,50 +31,26 @@ void KnownPixelTable::build(const DepthImage& image, const CameraModel& camera, 
   metres_per_unit_ = scale;
   pixels_.assign(image.pixels.size(), KnownPixel{1, 0, 0, 0});
   // Depth values in range, with the frames' own test.
-  int& dmin = min_depth_units_;
-  int& dmax = max_depth_units_;
-  dmin = 1;
-  dmax = 0;
-  for (int d = 1; d <= 0xffff; ++d) {
-    const double z = d * scale;
-    if (z < camera.min_depth || z > camera.max_depth) continue;
-    if (dmax < dmin) dmin = d;
-    dmax = d;
-  }
+  const detail::DepthUnitRange range = detail::depth_unit_range(scale, camera);
+  min_depth_units_ = range.first;
+  max_depth_units_ = range.last;
+  const int dmin = range.first;
+  const int dmax = range.last;
   if (dmax < dmin) return;
   const Eigen::Matrix3d R = X_WC.linear();
   const Eigen::Vector3d t = X_WC.translation();
-  const Eigen::Vector3d lo = crop_W.min();
-  const Eigen::Vector3d hi = crop_W.max();
   std::size_t i = 0;
   for (int v = 0; v < image.height; ++v) {
     const Eigen::Vector3d row = R.col(1) * ((v - camera.cy) / camera.fy) + R.col(2);
     for (int u = 0; u < image.width; ++u, ++i) {
       const double a_u = (u - camera.cx) / camera.fx;
       auto point = [&](int d) { return depth_point(row, R.col(0), t, a_u, d * scale).cast<double>().eval(); };
-      auto inside = [&](int d) { return crop_W.contains(point(d)); };
-      // Inside the crop box: each coordinate of the point is a monotone function of the depth
-      // value (products and sums of a fixed ray with a growing depth, each rounded, are monotone),
-      // so the depths inside form one interval, found by bisection per coordinate and checked at
-      // its ends.
-      int first = dmin;
-      int last = dmax;
-      for (int k = 0; k < 3 && first <= last; ++k) {
-        const bool rising = point(dmax)[k] >= point(dmin)[k];
-        auto above_lo = [&](int d) { return point(d)[k] >= lo[k]; };
-        auto below_hi = [&](int d) { return point(d)[k] <= hi[k]; };
-        if (rising) {
-          first = std::max(first, first_true(dmin, dmax, above_lo));
-          last = std::min(last, first_true(dmin, dmax, [&](int d) { return !below_hi(d); }) - 1);
-        } else {
-          first = std::max(first, first_true(dmin, dmax, below_hi));
-          last = std::min(last, first_true(dmin, dmax, [&](int d) { return !above_lo(d); }) - 1);
-        }
-      }
+      // Inside the crop box: one interval of depths, checked at its ends.
+      const detail::CropInterval in = crop_interval(point, crop_W, range);
+      const int first = in.first;
+      const int last = in.last;
       KnownPixel& known = pixels_[i];
-      const bool checked = first > last || (inside(first) && inside(last) && (first == dmin || !inside(first - 1)) &&
-                                            (last == dmax || !inside(last + 1)));
-      if (!checked) {
+      if (!in.checked) {
         known.inside_first = static_cast<std::uint16_t>(dmin);  // unknown: every depth takes the full path
         known.inside_last = static_cast<std::uint16_t>(dmax);
         continue;

@@ -1,6 +1,8 @@
 #include "veer/perception/obstacle_pipeline.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <utility>
 
@@ -28,6 +30,7 @@ ObstaclePipeline::ObstaclePipeline(const PipelineParams& params)
     : params_(validated(params)),
       inverse_resolution_(1.0 / params_.resolution_m),
       background_(params_.crop_W, params_.resolution_m, params_.static_dilation_voxels, params_.static_padding_m),
+      workspace_(params_.crop_W),
       voxeliser_(params_.crop_W, params_.resolution_m),
       deletion_(params_.inner_deletion) {}
 
@@ -48,6 +51,8 @@ void ObstaclePipeline::learn_static(const DepthImage& image, const CameraModel& 
                              [&](const Eigen::Vector3f& p_W) { background_.learn(p_W); });
   background_.finish_learning();
   known_pixels_.build(image, camera, X_WC, params_.crop_W, inverse_resolution_, background_);
+  workspace_.build(image, camera, X_WC);
+  workspace_.learn_empty(image);
 }
 
 void ObstaclePipeline::learn_static(const PointCloud& cloud, const Eigen::Isometry3d& X_WS) {
@@ -95,6 +100,7 @@ void ObstaclePipeline::begin_frame(double timestamp_s, ObstacleSet& out) {
   frame_start_s_ = now_s();
   out.invalidate_octree();
   out.timestamp_s = timestamp_s;
+  out.blind_fraction = std::numeric_limits<double>::quiet_NaN();
   out.resolution_m = params_.resolution_m;
   out.hull_margin_m = 0.0;
   out.timings = {};
@@ -107,11 +113,23 @@ void ObstaclePipeline::begin_frame(double timestamp_s, ObstacleSet& out) {
   deletion_.clear();
 }
 
+bool ObstaclePipeline::accept_timestamp(double timestamp_s) {
+  if (!std::isfinite(timestamp_s) || timestamp_s < last_timestamp_s_) return false;
+  last_timestamp_s_ = timestamp_s;
+  return true;
+}
+
 FrameStatus ObstaclePipeline::prepare(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
                                       std::span<const geometry::PlacedShape> robot_W, double timestamp_s,
                                       ObstacleSet& out) {
   begin_frame(timestamp_s, out);
   if (!projectable(image, camera, X_WC)) return out.status = FrameStatus::kBadInput;
+  if (!accept_timestamp(timestamp_s)) return out.status = FrameStatus::kRejectedTimestamp;
+  if (!workspace_.matches(image, camera, X_WC)) workspace_.build(image, camera, X_WC);  // a new pose or camera
+  const Blindness blindness = workspace_.measure(image);
+  out.counts.workspace_pixels = blindness.workspace_pixels;
+  out.counts.unseen_pixels = blindness.unseen_pixels;
+  out.blind_fraction = blindness.fraction();
   self_.assign(robot_W, params_.self_padding_m);
   projection_.for_each_point(image, camera, X_WC, &known_pixels_, out.counts,
                              [&](const Eigen::Vector3f& p_W) { filter(p_W, out.counts); });
@@ -123,6 +141,7 @@ FrameStatus ObstaclePipeline::prepare(const PointCloud& cloud, const Eigen::Isom
                                       ObstacleSet& out) {
   begin_frame(timestamp_s, out);
   if (cloud.points.empty() || !X_WS.matrix().allFinite()) return out.status = FrameStatus::kBadInput;
+  if (!accept_timestamp(timestamp_s)) return out.status = FrameStatus::kRejectedTimestamp;
   self_.assign(robot_W, params_.self_padding_m);
   for_each_cloud_point(cloud, X_WS, params_.cloud_min_range_m, params_.cloud_max_range_m, out.counts,
                        [&](const Eigen::Vector3f& p_W) { filter(p_W, out.counts); });
@@ -136,6 +155,8 @@ FrameStatus ObstaclePipeline::finish_prepare(ObstacleSet& out) {
   t.filter_s = lap(mark);
   c.obstacle_points = static_cast<long>(points_W_.size());
   if (c.valid == 0) return out.status = FrameStatus::kNoValidPoints;
+  // NaN (clouds) is never above the threshold.
+  if (out.blind_fraction > params_.max_blind_fraction) return out.status = FrameStatus::kBlind;
 
   voxeliser_.run(point_keys_, voxels_);
   c.voxels = static_cast<long>(voxels_.size());

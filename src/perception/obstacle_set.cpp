@@ -19,6 +19,10 @@ const char* frame_status_name(FrameStatus status) {
       return "no_valid_points";
     case FrameStatus::kBadInput:
       return "bad_input";
+    case FrameStatus::kBlind:
+      return "blind";
+    case FrameStatus::kRejectedTimestamp:
+      return "rejected_timestamp";
   }
   return "?";
 }

@@ -141,6 +141,9 @@ class ClosedLoop {
     if (set_.status != perception::FrameStatus::kOk && set_.status != perception::FrameStatus::kHullFallback) {
       ++report_.frames_unusable;
     }
+    report_.frames_blind += set_.status == perception::FrameStatus::kBlind ? 1 : 0;
+    report_.frames_rejected += set_.status == perception::FrameStatus::kRejectedTimestamp ? 1 : 0;
+    report_.max_blind_fraction = std::fmax(report_.max_blind_fraction, set_.blind_fraction);  // fmax skips NaN
     report_.max_obstacles = std::max(report_.max_obstacles, static_cast<int>(set_.obstacles.size()));
     return seconds;
   }

@@ -97,6 +97,9 @@ nlohmann::json detail::report_document(const Report& r, const ReportJsonOptions&
   j["frames"] = r.frames;
   j["frames_skipped"] = r.frames_skipped;
   j["frames_unusable"] = r.frames_unusable;
+  j["frames_blind"] = r.frames_blind;
+  j["frames_rejected"] = r.frames_rejected;
+  j["max_blind_fraction"] = number(r.max_blind_fraction);
   j["max_obstacles"] = r.max_obstacles;
   j["appear_latency_s"] = number(r.appear_latency_s);
   j["clear_latency_s"] = number(r.clear_latency_s);
@@ -147,6 +150,8 @@ std::string report_summary(const Report& r) {
   s << "  perception:  " << r.frames << " frames at " << r.camera_width << "x" << r.camera_height << ", appear latency "
     << fixed(r.appear_latency_s, 3) << " s, clear latency " << fixed(r.clear_latency_s, 3) << " s";
   if (r.appear_missed > 0) s << ", " << r.appear_missed << " visit(s) never seen";
+  if (r.frames_blind > 0) s << ", " << r.frames_blind << " blind";
+  if (r.frames_rejected > 0) s << ", " << r.frames_rejected << " rejected (timestamp)";
   s << "\n";
   s << "  cycle:       median " << fixed(r.cycle_ms.median, 2) << " ms, p99 " << fixed(r.cycle_ms.p99, 2) << " ms, max "
     << fixed(r.cycle_ms.max, 2) << " ms wall clock (depth image to decision); CPU time median "

@@ -23,6 +23,7 @@ veer_add_test(perception_test
     voxel_obstacles_test.cpp
     voxel_octree_test.cpp
     voxeliser_test.cpp
+    workspace_view_test.cpp
   # veer::io reads the real clouds (tests may use any layer).
   DEPS veer::perception veer::io veer_perception_test_support octomap)
 # The exact lattice hull is internal (src/perception/lattice_hull.hpp); tested directly.

@@ -33,5 +33,31 @@ TEST(ObstaclePipelineAllocations, StagesBeforeTheHullAllocateNothingAfterWarmUp)
   }
 }
 
+// The blind check and the timestamp check allocate nothing either, also when the camera's pose changes after
+// warm-up (the workspace table is rebuilt in place).
+TEST(ObstaclePipelineAllocations, BlindAndRejectedFramesAllocateNothingAfterWarmUp) {
+  const auto scene = test::make_scene(test::Body::kOneArm);
+  const CameraModel camera = CameraModel::kinect_v2();
+  Eigen::Isometry3d X_CB = Eigen::Isometry3d::Identity();
+  X_CB.translation().z() = 0.3;  // inside the Kinect's minimum range
+  std::vector<geometry::PlacedShape> shapes = test::all_shapes(scene);
+  shapes.push_back({geometry::Box{Eigen::Vector3d(0.17, 0.14, 0.01)}, scene.X_WC * X_CB});
+  const DepthImage covered = test::render_depth(camera, scene.X_WC, shapes, 3);
+  const DepthImage clear = test::render_depth(camera, scene.X_WC, test::all_shapes(scene), 4);
+  PipelineParams params;
+  params.crop_W = Eigen::AlignedBox3d(Eigen::Vector3d(-0.5, -1.0, -0.05), Eigen::Vector3d(1.5, 1.0, 1.5));
+  ObstaclePipeline pipeline(params);
+  pipeline.learn_static(test::render_depth(camera, scene.X_WC, scene.static_shapes, 2), camera, scene.X_WC);
+  ObstacleSet out;
+  Eigen::Isometry3d moved = scene.X_WC;
+  moved.translation().y() += 0.01;
+  ASSERT_EQ(pipeline.process(clear, camera, scene.X_WC, scene.robot, 0.0, out), FrameStatus::kOk);
+  ASSERT_EQ(pipeline.process(covered, camera, moved, scene.robot, 0.0, out), FrameStatus::kBlind);
+  test::ExpectNoAllocation guard("prepare() of blind and rejected frames");
+  EXPECT_EQ(pipeline.prepare(covered, camera, scene.X_WC, scene.robot, 1.0, out), FrameStatus::kBlind);
+  EXPECT_EQ(pipeline.prepare(covered, camera, moved, scene.robot, 1.0, out), FrameStatus::kBlind);
+  EXPECT_EQ(pipeline.prepare(clear, camera, scene.X_WC, scene.robot, 0.5, out), FrameStatus::kRejectedTimestamp);
+}
+
 }  // namespace
 }  // namespace veer::perception

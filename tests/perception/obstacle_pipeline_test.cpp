@@ -185,8 +185,12 @@ TEST(ObstaclePipeline, KnownBackgroundPixelsChangeNothing) {
   for (const auto& [body, res] : cases) {
     {
       const Frame f = make_frame(body);
-      ObstaclePipeline fast(cell_params(res));
-      ObstaclePipeline full(cell_params(res));
+      // `full` forgets the empty cell's view of the workspace too, so that a third of its rays, which return
+      // nothing in this floorless cell, count as unseen: blindness is not what this test compares.
+      PipelineParams params = cell_params(res);
+      params.max_blind_fraction = 1.0;
+      ObstaclePipeline fast(params);
+      ObstaclePipeline full(params);
       fast.learn_static(f.empty, f.camera, f.scene.X_WC);
       full.learn_static(f.empty, f.camera, f.scene.X_WC);
       DepthImage blind = f.empty;
@@ -225,6 +229,8 @@ TEST(ObstaclePipeline, KnownBackgroundPixelsChangeNothing) {
 TEST(ObstaclePipeline, StaticShapesCropAndBadFrames) {
   const Frame f = make_frame(test::Body::kOneArm);
   PipelineParams params = cell_params(0.02);
+  // Without a learned empty cell every missing return is unseen workspace: a third of this floorless cell's.
+  params.max_blind_fraction = 1.0;
   ObstaclePipeline pipeline(params);
   // Known shapes instead of learning: the table and wall go, the arm stays.
   pipeline.add_static_shapes(f.scene.static_shapes);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "veer/perception/voxel_clustering.hpp"
 #include "veer/perception/voxel_hull.hpp"
 #include "veer/perception/voxeliser.hpp"
+#include "veer/perception/workspace_view.hpp"
 
 namespace veer::perception {
 
@@ -58,10 +60,16 @@ class ObstaclePipeline {
   [[nodiscard]] long static_voxel_count() const;
 
   /// Processes a depth frame seen by `camera` at pose X_WC, with the robot's link shapes (world
-  /// frame, current joint state) whose points are removed. Never throws; reports a status.
+  /// frame, current joint state) whose points are removed. Never throws; reports a status:
+  /// kRejectedTimestamp for a non-finite timestamp or one older than the last accepted frame's
+  /// (a frame "from the future" needs the caller's clock: the controller compares it with its
+  /// time), kBlind when more than params().max_blind_fraction of the workspace's pixels show
+  /// nothing of it (out.blind_fraction; WorkspaceView, tabulated per camera, pose and image size,
+  /// with the empty cell of learn_static() at its pose).
   FrameStatus process(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
                       std::span<const geometry::PlacedShape> robot_W, double timestamp_s, ObstacleSet& out);
-  /// Processes a point cloud in sensor frame S at pose X_WS, as above.
+  /// Processes a point cloud in sensor frame S at pose X_WS, as above. The blind fraction is not
+  /// computed (a cloud carries no camera model, so an invalid point carries no ray): never kBlind.
   FrameStatus process(const PointCloud& cloud, const Eigen::Isometry3d& X_WS,
                       std::span<const geometry::PlacedShape> robot_W, double timestamp_s, ObstacleSet& out);
 
@@ -88,12 +96,15 @@ class ObstaclePipeline {
   PointFate classify(const Eigen::Vector3f& p_W, VoxelKey& key) const;
   void filter(const Eigen::Vector3f& p_W, FrameCounts& counts);
   void begin_frame(double timestamp_s, ObstacleSet& out);
+  // False for a non-finite timestamp or one older than the last accepted one; accepts it otherwise.
+  bool accept_timestamp(double timestamp_s);
   FrameStatus finish_prepare(ObstacleSet& out);
 
   PipelineParams params_;
   double inverse_resolution_;
   StaticBackground background_;
   KnownPixelTable known_pixels_;
+  WorkspaceView workspace_;
   DepthProjection projection_;
   ShapeFilter self_;  // the robot's links of the current frame
   Voxeliser voxeliser_;
@@ -104,6 +115,7 @@ class ObstaclePipeline {
   std::vector<VoxelKey> point_keys_;
   std::vector<VoxelKey> voxels_;
   double frame_start_s_{0.0};
+  double last_timestamp_s_{-std::numeric_limits<double>::infinity()};
 };
 
 }  // namespace veer::perception

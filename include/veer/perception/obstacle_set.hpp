@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -22,9 +23,12 @@ enum class FrameStatus {
   kHullFallback,   ///< QuickHull failed for some cluster; its hull is its voxel AABB (still conservative)
   kNoValidPoints,  ///< every return of the frame was invalid (blind or covered sensor)
   kBadInput,       ///< the frame does not match the camera model or is empty
+  kBlind,          ///< too much of the workspace is hidden: ObstacleSet::blind_fraction > max_blind_fraction
+  kRejectedTimestamp,  ///< the timestamp is not finite or older than the previous frame's
 };
 
-/// Name of a status for logs and the CLI ("ok", "hull_fallback", "no_valid_points", "bad_input").
+/// Name of a status for logs and the CLI ("ok", "hull_fallback", "no_valid_points", "bad_input", "blind",
+/// "rejected_timestamp").
 [[nodiscard]] const char* frame_status_name(FrameStatus status);
 
 /// One obstacle: a 26-connected cluster of occupied voxels.
@@ -63,6 +67,8 @@ struct FrameCounts {
   long noise_voxels{0};           ///< voxels of the dropped clusters
   long voxels_after_deletion{0};  ///< over all obstacles: points given to QuickHull
   long hull_vertices{0};          ///< over all obstacles
+  long workspace_pixels{0};       ///< depth frames: pixels monitored for blindness (Blindness)
+  long unseen_pixels{0};          ///< depth frames: of those, the ones that show nothing of the workspace
 };
 
 /// The obstacles seen in one frame. Filled by ObstaclePipeline (which reuses its storage frame
@@ -80,6 +86,9 @@ class ObstacleSet {
   double resolution_m{0.0};   ///< voxel edge length, metres
   double hull_margin_m{0.0};  ///< inflation to add to the hulls to cover the voxels (0: hulls already do)
   FrameStatus status{FrameStatus::kBadInput};  ///< outcome of the frame
+  /// Share of the workspace's pixels that the frame does not show (Blindness::fraction); NaN when not
+  /// computed (point clouds, frames rejected before).
+  double blind_fraction{std::numeric_limits<double>::quiet_NaN()};
   StageTimings timings;                        ///< per-stage wall-clock times
   FrameCounts counts;                          ///< per-stage counts
   std::vector<Obstacle> obstacles;             ///< one per kept cluster

@@ -21,6 +21,9 @@ struct PipelineParams {
   int static_dilation_voxels{1};  ///< learned static voxels are grown by this many voxels (depth noise)
   double cloud_min_range_m{0.0};  ///< point clouds: returns nearer than this (sensor frame) are out of range
   double cloud_max_range_m{std::numeric_limits<double>::infinity()};  ///< ... and farther than this
+  /// Depth frames whose blind fraction (the share of the workspace's pixels that show nothing of it,
+  /// WorkspaceView) exceeds this are kBlind; 1 never. Default justified in docs/perception.md.
+  double max_blind_fraction{0.3};
 
   /// Throws veer::InputError naming the field when a setting is unusable (non-positive resolution,
   /// empty or non-finite crop box, crop box beyond the octree's key range, negative padding, ...).

@@ -1,0 +1,70 @@
+#include "veer/perception/workspace_view.hpp"
+
+#include "crop_interval.hpp"
+#include "veer/perception/depth_projection.hpp"
+
+namespace veer::perception {
+
+bool WorkspaceView::matches(const DepthImage& image, const CameraModel& c, const Eigen::Isometry3d& X_WC) const {
+  return !entry_.empty() && entry_.size() == image.pixels.size() && image.metres_per_unit == metres_per_unit_ &&
+         c.width == camera_.width && c.height == camera_.height && c.fx == camera_.fx && c.fy == camera_.fy &&
+         c.cx == camera_.cx && c.cy == camera_.cy && c.min_depth == camera_.min_depth &&
+         c.max_depth == camera_.max_depth && X_WC.matrix() == X_WC_;
+}
+
+void WorkspaceView::build(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC) {
+  const double scale = image.metres_per_unit;
+  camera_ = camera;
+  X_WC_ = X_WC.matrix();
+  metres_per_unit_ = scale;
+  entry_.assign(static_cast<std::size_t>(image.width) * image.height, 0);
+  monitored_ = 0;
+  const detail::DepthUnitRange range = detail::depth_unit_range(scale, camera);
+  max_depth_units_ = range.last;
+  if (range.last < range.first) return;
+  const Eigen::Matrix3d R = X_WC.linear();
+  const Eigen::Vector3d t = X_WC.translation();
+  std::size_t i = 0;
+  for (int v = 0; v < image.height; ++v) {
+    const Eigen::Vector3d row = R.col(1) * ((v - camera.cy) / camera.fy) + R.col(2);
+    for (int u = 0; u < image.width; ++u, ++i) {
+      const double a_u = (u - camera.cx) / camera.fx;
+      auto point = [&](int d) { return depth_point(row, R.col(0), t, a_u, d * scale).cast<double>().eval(); };
+      const detail::CropInterval in = detail::crop_interval(point, crop_W_, range);
+      int entry = in.first <= in.last ? in.first : 0;
+      if (!in.checked) {  // rounding broke monotony: the first depth inside, one by one
+        entry = 0;
+        for (int d = range.first; d <= range.last && entry == 0; ++d) {
+          if (crop_W_.contains(point(d))) entry = d;
+        }
+      }
+      entry_[i] = static_cast<std::uint16_t>(entry);
+      if (entry != 0) ++monitored_;
+    }
+  }
+}
+
+void WorkspaceView::learn_empty(const DepthImage& empty) {
+  for (std::size_t i = 0; i < entry_.size() && i < empty.pixels.size(); ++i) {
+    const int d = empty.pixels[i];
+    if (entry_[i] != 0 && (d < entry_[i] || d > max_depth_units_)) {
+      entry_[i] = 0;
+      --monitored_;
+    }
+  }
+}
+
+Blindness WorkspaceView::measure(const DepthImage& image) const {
+  Blindness b;
+  b.workspace_pixels = monitored_;
+  const std::uint16_t* pixel = image.pixels.data();
+  const std::uint16_t* entry = entry_.data();
+  const int dmax = max_depth_units_;
+  for (std::size_t i = 0; i < entry_.size(); ++i) {
+    // 0 (no return) and returns below the camera's range are below every entry, which is in range.
+    if (entry[i] != 0 && (pixel[i] < entry[i] || pixel[i] > dmax)) ++b.unseen_pixels;
+  }
+  return b;
+}
+
+}  // namespace veer::perception
