@@ -235,7 +235,9 @@ TEST(ObstaclePipelineBlind, BackwardAndNonFiniteTimestampsAreRejected) {
   const DepthImage image = cell.frame({}, 2);
   const PointCloud cloud{{Eigen::Vector3f(0.5F, 0.2F, 0.3F)}, 1, 1};
   ObstacleSet out;
-  auto depth = [&](double t) { return pipeline.process(image, cell.camera, cell.scene.X_WC, cell.scene.robot, t, out); };
+  auto depth = [&](double t) {
+    return pipeline.process(image, cell.camera, cell.scene.X_WC, cell.scene.robot, t, out);
+  };
   auto points = [&](double t) { return pipeline.process(cloud, Eigen::Isometry3d::Identity(), {}, t, out); };
   EXPECT_EQ(depth(1.0), FrameStatus::kOk);
   EXPECT_EQ(depth(1.0), FrameStatus::kOk);  // the same time again (a repeated frame) is not backward

@@ -19,11 +19,11 @@ namespace veer::perception {
 /// Outcome of processing one frame. Anything but kOk and kHullFallback means the obstacle set is
 /// empty because the frame could not be used: a safe controller must not read "no obstacles" then.
 enum class FrameStatus {
-  kOk,             ///< all stages ran; the obstacle set describes the frame
-  kHullFallback,   ///< QuickHull failed for some cluster; its hull is its voxel AABB (still conservative)
-  kNoValidPoints,  ///< every return of the frame was invalid (blind or covered sensor)
-  kBadInput,       ///< the frame does not match the camera model or is empty
-  kBlind,          ///< too much of the workspace is hidden: ObstacleSet::blind_fraction > max_blind_fraction
+  kOk,                 ///< all stages ran; the obstacle set describes the frame
+  kHullFallback,       ///< QuickHull failed for some cluster; its hull is its voxel AABB (still conservative)
+  kNoValidPoints,      ///< every return of the frame was invalid (blind or covered sensor)
+  kBadInput,           ///< the frame does not match the camera model or is empty
+  kBlind,              ///< too much of the workspace is hidden: ObstacleSet::blind_fraction > max_blind_fraction
   kRejectedTimestamp,  ///< the timestamp is not finite or older than the previous frame's
 };
 
@@ -89,10 +89,10 @@ class ObstacleSet {
   /// Share of the workspace's pixels that the frame does not show (Blindness::fraction); NaN when not
   /// computed (point clouds, frames rejected before).
   double blind_fraction{std::numeric_limits<double>::quiet_NaN()};
-  StageTimings timings;                        ///< per-stage wall-clock times
-  FrameCounts counts;                          ///< per-stage counts
-  std::vector<Obstacle> obstacles;             ///< one per kept cluster
-  std::vector<VoxelKey> voxels;                ///< every obstacle voxel, cluster by cluster
+  StageTimings timings;             ///< per-stage wall-clock times
+  FrameCounts counts;               ///< per-stage counts
+  std::vector<Obstacle> obstacles;  ///< one per kept cluster
+  std::vector<VoxelKey> voxels;     ///< every obstacle voxel, cluster by cluster
 
   /// The voxels of obstacle `o`.
   [[nodiscard]] std::span<const VoxelKey> voxels_of(const Obstacle& o) const {

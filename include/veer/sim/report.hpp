@@ -84,14 +84,14 @@ struct Report {
   int predicted_collisions{0};  ///< steps whose decision reported a collision ahead
 
   // Perception and compute.
-  int frames{0};           ///< camera frames processed by the pipeline
-  int frames_skipped{0};   ///< frames overwritten by a newer one while the previous cycle was still running
-  int frames_unusable{0};  ///< processed frames whose status was neither ok nor hull fallback
-  int frames_blind{0};     ///< of those, frames whose workspace was too hidden (FrameStatus::kBlind)
-  int frames_rejected{0};  ///< of those, frames with a non-finite or backward timestamp (kRejectedTimestamp)
+  int frames{0};                    ///< camera frames processed by the pipeline
+  int frames_skipped{0};            ///< frames overwritten by a newer one while the previous cycle was still running
+  int frames_unusable{0};           ///< processed frames whose status was neither ok nor hull fallback
+  int frames_blind{0};              ///< of those, frames whose workspace was too hidden (FrameStatus::kBlind)
+  int frames_rejected{0};           ///< of those, frames with a non-finite or backward timestamp (kRejectedTimestamp)
   double max_blind_fraction{kNaN};  ///< largest blind fraction of a processed frame (NaN: none computed)
-  int max_obstacles{0};    ///< largest number of perceived obstacle clusters in a frame
-  TimingStats cycle_ms;    ///< per processed frame: pipeline + the policy's step on it (depth image to decision)
+  int max_obstacles{0};             ///< largest number of perceived obstacle clusters in a frame
+  TimingStats cycle_ms;  ///< per processed frame: pipeline + the policy's step on it (depth image to decision)
   /// The same cycles in CPU time of the simulating thread: what the cycle costs without the preemption that
   /// wall-clock times include on a loaded machine.
   TimingStats cycle_cpu_ms;
