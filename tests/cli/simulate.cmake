@@ -22,3 +22,8 @@ veer_add_cli_test(simulate_suite
                   ARGS simulate --policy none --suite data/scenarios --resolution 128x106 --duration 1.5
                        --report ${CMAKE_BINARY_DIR}/cli_simulate/suite.json
                   OUTPUT "suite data/scenarios, policy none \\(NO AVOIDANCE.*crossing-arm.*two-hands.*report: ")
+# A box before the lens hides most of the view while a forearm reaches into the sweep: the blind frames stop the arm
+# (ground truth: no contact), and once the box is gone it goes around the forearm to the goal.
+veer_add_cli_test(simulate_blinded_camera
+                  ARGS simulate data/scenarios/blinded_camera.yaml --resolution 128x106 --no-timing
+                  OUTPUT "blinded-camera: policy avoid.*collision: +none.*goal: +reached.*[1-9][0-9]* blind")
