@@ -1,4 +1,4 @@
-# A box held right before the camera's lens (0.18 m, inside the Kinect V2's 0.5 m minimum range, so its pixels
+# A box held right before the camera's lens (0.16 m, inside the Kinect V2's 0.5 m minimum range, so its pixels
 # return nothing) hides most of the view from 0.8 s to 4.5 s, while the default demo's forearm reaches into the
 # sweep behind it: every frame of that time is blind and the arm must stop until the workspace is seen again.
 name: blinded-camera
@@ -23,10 +23,10 @@ obstacles:
       - {t: 1.5, offset: [0.0, 0.0, 0.0]}
       - {t: 6.0, offset: [0.0, 0.0, 0.0]}
       - {t: 7.5, offset: [1.065, 0.746, 0.0]}
-  # Facing the camera (the optical frame's rotation), 0.18 m along its axis, outside the workspace box; 3 m above
+  # Facing the camera (the optical frame's rotation), 0.16 m along its axis, outside the workspace box; 3 m above
   # (behind the camera) before and after.
   - name: box-before-lens
-    box: {size: [0.24, 0.19, 0.01], position: [1.1289, -0.4883, 1.1781],
+    box: {size: [0.213, 0.169, 0.01], position: [1.1368, -0.5007, 1.1916],
           rotation: [0.879231, 0.256033, -0.112323, -0.385725]}
     motion:
       - {t: 0.0, offset: [0, 0, 3]}

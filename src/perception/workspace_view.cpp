@@ -18,6 +18,7 @@ void WorkspaceView::build(const DepthImage& image, const CameraModel& camera, co
   X_WC_ = X_WC.matrix();
   metres_per_unit_ = scale;
   entry_.assign(static_cast<std::size_t>(image.width) * image.height, 0);
+  seen_span_.assign(entry_.size(), 0xffff);
   monitored_ = 0;
   const detail::DepthUnitRange range = detail::depth_unit_range(scale, camera);
   max_depth_units_ = range.last;
@@ -39,7 +40,10 @@ void WorkspaceView::build(const DepthImage& image, const CameraModel& camera, co
         }
       }
       entry_[i] = static_cast<std::uint16_t>(entry);
-      if (entry != 0) ++monitored_;
+      if (entry != 0) {
+        seen_span_[i] = static_cast<std::uint16_t>(range.last - entry);
+        ++monitored_;
+      }
     }
   }
 }
@@ -49,6 +53,7 @@ void WorkspaceView::learn_empty(const DepthImage& empty) {
     const int d = empty.pixels[i];
     if (entry_[i] != 0 && (d < entry_[i] || d > max_depth_units_)) {
       entry_[i] = 0;
+      seen_span_[i] = 0xffff;
       --monitored_;
     }
   }
@@ -59,11 +64,15 @@ Blindness WorkspaceView::measure(const DepthImage& image) const {
   b.workspace_pixels = monitored_;
   const std::uint16_t* pixel = image.pixels.data();
   const std::uint16_t* entry = entry_.data();
-  const int dmax = max_depth_units_;
+  const std::uint16_t* span = seen_span_.data();
+  // Seen: entry <= depth <= max depth, one unsigned comparison (a missing return, 0, and returns below the
+  // camera's range are below every entry, which is in range); a pixel not monitored has entry 0 and span 0xffff,
+  // so every depth is seen there. Branch-free, so that the compiler vectorises it.
+  long unseen = 0;
   for (std::size_t i = 0; i < entry_.size(); ++i) {
-    // 0 (no return) and returns below the camera's range are below every entry, which is in range.
-    if (entry[i] != 0 && (pixel[i] < entry[i] || pixel[i] > dmax)) ++b.unseen_pixels;
+    unseen += static_cast<std::uint16_t>(pixel[i] - entry[i]) > span[i] ? 1 : 0;
   }
+  b.unseen_pixels = unseen;
   return b;
 }
 

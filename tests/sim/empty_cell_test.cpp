@@ -50,7 +50,11 @@ struct Workcell {
 TEST(EmptyCell, LearnedBackgroundRemovesTheNoisyStaticSceneAndKeepsTheObstacle) {
   const Workcell cell;
   ASSERT_FALSE(cell.statics_W.empty());
-  perception::ObstaclePipeline shapes_only(cell.scenario.perception);
+  // Without the empty cell every ray that returns nothing counts as unseen workspace (this cell has no floor):
+  // blindness is not what this test compares.
+  perception::PipelineParams unlearned = cell.scenario.perception;
+  unlearned.max_blind_fraction = 1.0;
+  perception::ObstaclePipeline shapes_only(unlearned);
   shapes_only.add_static_shapes(cell.statics_W);
   perception::ObstaclePipeline learned(cell.scenario.perception);
   learned.add_static_shapes(cell.statics_W);
@@ -60,7 +64,9 @@ TEST(EmptyCell, LearnedBackgroundRemovesTheNoisyStaticSceneAndKeepsTheObstacle) 
   for (const std::uint64_t seed : {3u, 4u, 5u}) {
     // Noisy frames of the cell with the arm but no obstacle: nothing is left by either pipeline.
     perception::ObstacleSet set;
-    ASSERT_EQ(learned.process(cell.frame(0.0, false, seed), cell.camera, cell.X_WC, cell.arm_W, 0.0, set),
+    // Frame stamps rise from seed to seed: the pipeline rejects a frame older than the last.
+    const double stamp = static_cast<double>(seed);
+    ASSERT_EQ(learned.process(cell.frame(0.0, false, seed), cell.camera, cell.X_WC, cell.arm_W, stamp, set),
               perception::FrameStatus::kOk)
         << "seed " << seed;
     EXPECT_TRUE(set.obstacles.empty()) << "seed " << seed;
@@ -71,8 +77,9 @@ TEST(EmptyCell, LearnedBackgroundRemovesTheNoisyStaticSceneAndKeepsTheObstacle) 
     const perception::DepthImage image = cell.frame(1.5, true, seed);
     perception::ObstacleSet a;
     perception::ObstacleSet b;
-    ASSERT_EQ(shapes_only.process(image, cell.camera, cell.X_WC, cell.arm_W, 1.5, a), perception::FrameStatus::kOk);
-    ASSERT_EQ(learned.process(image, cell.camera, cell.X_WC, cell.arm_W, 1.5, b), perception::FrameStatus::kOk);
+    ASSERT_EQ(shapes_only.process(image, cell.camera, cell.X_WC, cell.arm_W, stamp + 0.5, a),
+              perception::FrameStatus::kOk);
+    ASSERT_EQ(learned.process(image, cell.camera, cell.X_WC, cell.arm_W, stamp + 0.5, b), perception::FrameStatus::kOk);
     ASSERT_FALSE(a.obstacles.empty()) << "seed " << seed;
     EXPECT_EQ(a.voxels, b.voxels) << "seed " << seed;
     EXPECT_EQ(a.obstacles.size(), b.obstacles.size()) << "seed " << seed;

@@ -69,6 +69,7 @@ TEST(ScenarioSuite, EveryCameraSeesItsObstacles) {
     std::vector<geometry::PlacedShape> statics;
     s.scene.static_shapes(statics);
     std::vector<int> best(s.scene.obstacles().size(), 0);
+    std::vector<char> entered(best.size(), 0);
     std::vector<float> full, alone;
     for (double t = 0.0; t <= s.duration_s; t += 0.25) {
       std::vector<geometry::PlacedShape> all = statics;
@@ -79,13 +80,17 @@ TEST(ScenarioSuite, EveryCameraSeesItsObstacles) {
       sim.render(all, camera.pose(), 0, full);
       for (std::size_t i = 0; i < obstacles.size(); ++i) {
         if (!meets_box(obstacles[i], s.perception.crop_W)) continue;
+        entered[i] = 1;
         sim.render(std::span(&obstacles[i], 1), camera.pose(), 0, alone);
         int visible = 0;
         for (std::size_t p = 0; p < full.size(); ++p) visible += std::isfinite(alone[p]) && full[p] == alone[p];
         best[i] = std::max(best[i], visible);
       }
     }
+    // An obstacle that never enters the workspace (blinded_camera's box before the lens) only hides it.
+    EXPECT_NE(std::count(entered.begin(), entered.end(), 1), 0) << f << ": no obstacle enters the workspace";
     for (std::size_t i = 0; i < best.size(); ++i) {
+      if (!entered[i]) continue;
       // At 128 x 106 pixels, 20 pixels are about 320 at Kinect V2 resolution: far above the pipeline's
       // 5-voxel noise threshold.
       EXPECT_GE(best[i], 20) << f << ": " << s.scene.obstacles()[i].name << " is hardly visible";

@@ -54,6 +54,7 @@ class WorkspaceView {
   int max_depth_units_{0};
   long monitored_{0};
   std::vector<std::uint16_t> entry_;
+  std::vector<std::uint16_t> seen_span_;  // per pixel: max depth - entry (0xffff: not monitored, all seen)
 };
 
 }  // namespace veer::perception
