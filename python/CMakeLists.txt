@@ -43,7 +43,7 @@ endforeach()
 # pytest (tests/python) with the same interpreter, in the release and debug passes (label python). The tests
 # compare the bindings with the veer tool's answers on the same input.
 if(VEER_BUILD_TESTS)
-  set(pytest_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "MPLBACKEND=Agg" "VEER_SHARED_DATA=${VEER_SHARED_DATA_DIR}")
+  set(pytest_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "MPLBACKEND=Agg" "VEER_SHARED_DATA_DIR=${VEER_SHARED_DATA_DIR}")
   if(TARGET veer)
     list(APPEND pytest_env "VEER_CLI=$<TARGET_FILE:veer>")
   endif()

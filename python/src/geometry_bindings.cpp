@@ -293,6 +293,9 @@ void bind_geometry(py::module_& m) {
             return view_of(p.triangles().data()->data(), static_cast<py::ssize_t>(p.triangles().size()), 3, self);
           },
           "A polytope's hull triangles, (T, 3) int32 vertex indices, counter-clockwise seen from outside.")
+      .def_property_readonly(
+          "volume", [](const ShapeHandle& s) { return polytope_of(s).volume(); },
+          "A polytope's volume, cubic metres (0 for a flat or degenerate hull).")
       .def(
           "at",
           [](const ShapeHandle& s, const py::handle& pose, double margin) {

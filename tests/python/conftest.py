@@ -17,7 +17,9 @@ def repo():
 
 @pytest.fixture(scope="session")
 def shared_data():
-    path = pathlib.Path(os.environ.get("VEER_SHARED_DATA", REPO.parent / "shared" / "data"))
+    # As the C++ tests: VEER_SHARED_DATA, else the build's VEER_SHARED_DATA_DIR, else ../shared/data.
+    path = pathlib.Path(os.environ.get("VEER_SHARED_DATA") or os.environ.get("VEER_SHARED_DATA_DIR")
+                        or REPO.parent / "shared" / "data")
     if not path.is_dir():
         if os.environ.get("VEER_REQUIRE_DATA"):
             pytest.fail(f"the shared test data is missing: {path}")
