@@ -311,7 +311,7 @@ void bind_avoidance(py::module_& m) {
           return r;
         }();
         py::dict report = json_loads(sim::report_json(result.report, {.timing = timing}));
-        if (frames) report["frames"] = frames_of(result.frames);
+        if (frames) report["timeline"] = frames_of(result.frames);
         return report;
       },
       py::arg("scenario") = py::none(), py::arg("policy") = "avoid", py::arg("duration") = py::none(),
@@ -321,7 +321,7 @@ void bind_avoidance(py::module_& m) {
       "loop, as `veer simulate` does, and returns the report as a dict (the fields of the report JSON). "
       "policy: \"avoid\" or \"none\"; duration: seconds instead of the scenario's; resolution: (width, height) "
       "of the simulated camera; html: write the self-contained HTML replay there; timing=False leaves out the "
-      "wall-clock fields; frames=True adds report[\"frames\"], per processed camera frame: t_s, "
+      "wall-clock fields; frames=True adds report[\"timeline\"], per processed camera frame: t_s, "
       "clearance_true, clearance_perceived, cycle_ms, hulls (arrays) and decision (list). Releases the GIL.");
 }
 
