@@ -5,7 +5,12 @@
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Interpreter the Python module veer is built for")
 endif()
-find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+# The benchmark (bench/python) embeds the interpreter: it needs libpython as well.
+set(veer_python_components Interpreter Development.Module)
+if(VEER_BUILD_BENCHMARKS)
+  list(APPEND veer_python_components Development.Embed)
+endif()
+find_package(Python3 3.9 REQUIRED COMPONENTS ${veer_python_components})
 find_package(pybind11 2.6 CONFIG REQUIRED)
 
 set(veer_python_dir ${PROJECT_BINARY_DIR}/python/veer)

@@ -389,6 +389,26 @@ void bind_geometry(py::module_& m) {
                " distance=" + std::to_string(r.distance) + ">";
       });
 
+  // Overloads, the common calls first: pybind11 tries them in order, and the defaults of the full signature
+  // cost about a microsecond per call.
+  m.def(
+      "distance",
+      [](const PlacedShape& a, const PlacedShape& b) {
+        DistanceCache cold;
+        static const DistanceOptions defaults;
+        return geometry::distance(a, b, defaults, cold);
+      },
+      py::arg("a"), py::arg("b"),
+      "Signed distance between two placed shapes (GJK, EPA when they overlap), with witness points, normal, "
+      "status and iterations. `cache` (a DistanceCache) warm-starts the query from the last one of this pair; "
+      "`options` (DistanceOptions) sets tolerances, cutoff and the iteration cap.");
+  m.def(
+      "distance",
+      [](const PlacedShape& a, const PlacedShape& b, DistanceCache& cache) {
+        static const DistanceOptions defaults;
+        return geometry::distance(a, b, defaults, cache);
+      },
+      py::arg("a"), py::arg("b"), py::arg("cache"));
   m.def(
       "distance",
       [](const PlacedShape& a, const PlacedShape& b, DistanceCache* cache, const DistanceOptions* options) {
@@ -396,9 +416,7 @@ void bind_geometry(py::module_& m) {
         static const DistanceOptions defaults;
         return geometry::distance(a, b, options ? *options : defaults, cache ? *cache : cold);
       },
-      py::arg("a"), py::arg("b"), py::arg("cache") = nullptr, py::arg("options") = nullptr,
-      "Signed distance between two placed shapes (GJK, EPA when they overlap), with witness points, normal, "
-      "status and iterations. `cache` (a DistanceCache) warm-starts the query from the last one of this pair.");
+      py::arg("a"), py::arg("b"), py::arg("cache") = nullptr, py::arg("options") = nullptr);
 
   m.def("distance_many", &distance_many, py::arg("a"), py::arg("b"), py::arg("poses_a"), py::arg("poses_b"),
         py::arg("margin_a") = 0.0, py::arg("margin_b") = 0.0, py::arg("options") = DistanceOptions{},
