@@ -66,8 +66,9 @@ def render_program(path):
         if b.get("aggregate_name", "median") != "median":
             continue
         name = b.get("run_name", b["name"])
-        # Fixed iteration counts ("/iterations:60") are part of the run name, not of the case.
-        parts = [p for p in name.split("/") if not p.startswith(("iterations:", "repeats:"))]
+        # Fixed iteration counts ("/iterations:60") and manual timing ("/manual_time") are part of the run
+        # name, not of the case.
+        parts = [p for p in name.split("/") if not p.startswith(("iterations:", "repeats:")) and p != "manual_time"]
         if len(parts) < 3:
             parts = [parts[0], "-", parts[-1]] if len(parts) == 2 else [parts[0], "-", "veer"]
         table, case, impl = parts[0], "/".join(parts[1:-1]), parts[-1]

@@ -87,6 +87,7 @@ turn = [0.0, 0.0, np.sin(0.2), np.cos(0.2)]
 def pose_b(x):
     return veer.Pose([x, 0.05, 0.02], turn)
 sweep = np.array([pose_b(x).matrix for x in 0.5 - 0.3 * np.arange(1000) / 999])
+sweep_xyzw = np.array([[*pose_b(x).position, *turn] for x in 0.5 - 0.3 * np.arange(1000) / 999])
 
 def time_calls(a, b, n):
     distance = veer.distance
@@ -133,26 +134,27 @@ void BM_CppMany(benchmark::State& state, const Pair& pair) {
   PlacedShape b{cpp_shape(pair.python_b), Eigen::Isometry3d::Identity(), 0.0};
   const std::vector<Eigen::Isometry3d> poses = sweep();
   const geometry::DistanceOptions options;
-  std::vector<double> distances(poses.size());
+  std::vector<geometry::DistanceResult> results(poses.size());  // every field, as distance_many returns them
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     geometry::DistanceCache cache;  // warm-started along the sweep, as distance_many does
     for (std::size_t i = 0; i < poses.size(); ++i) {
       b.X_WS = poses[i];
-      distances[i] = geometry::distance(a, b, options, cache).distance;
+      results[i] = geometry::distance(a, b, options, cache);
     }
-    benchmark::DoNotOptimize(distances.data());
+    benchmark::DoNotOptimize(results.data());
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
     state.SetIterationTime(elapsed.count() / kSweepPoses);
   }
 }
 
-void BM_PythonMany(benchmark::State& state, const Pair& pair) {
+// `sweep`: the poses as (N, 4, 4) matrices (checked for rigidity one by one) or as (N, 7) [x, y, z, qx, qy, qz, qw].
+void BM_PythonMany(benchmark::State& state, const Pair& pair, const char* sweep) {
   py::dict& ns = python();
   const py::object a = py::eval(pair.python_a, ns);
   const py::object b = py::eval(pair.python_b, ns);
   const py::object time_many = ns["time_many"];
-  const py::object poses = ns["sweep"];
+  const py::object poses = ns[sweep];
   for (auto _ : state) state.SetIterationTime(time_many(a, b, poses).cast<double>() / kSweepPoses);
 }
 
@@ -171,7 +173,11 @@ const int kRegistered = [] {
     benchmark::RegisterBenchmark(("python_distance_many/" + name + "/cpp").c_str(), BM_CppMany, pair)
         ->UseManualTime()
         ->Iterations(kIterations);
-    benchmark::RegisterBenchmark(("python_distance_many/" + name + "/python").c_str(), BM_PythonMany, pair)
+    benchmark::RegisterBenchmark(("python_distance_many/" + name + "/python").c_str(), BM_PythonMany, pair, "sweep")
+        ->UseManualTime()
+        ->Iterations(kIterations);
+    benchmark::RegisterBenchmark(("python_distance_many/" + name + "/python_xyzw").c_str(), BM_PythonMany, pair,
+                                 "sweep_xyzw")
         ->UseManualTime()
         ->Iterations(kIterations);
   }

@@ -115,9 +115,13 @@ class PoseArray {
       placed.X_WS.linear() = q->toRotationMatrix();
       placed.X_WS.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
       if (!placed.X_WS.translation().allFinite()) fail(i, "position is not finite");
+      return;  // a finite position and a unit quaternion make a rigid pose
     }
+    // The library's rule for a rigid pose, on a probe shape: the shapes themselves were checked when they were
+    // made (validating a polytope again would scan its vertices for every pose).
+    probe_.X_WS = placed.X_WS;
     try {
-      geometry::validate(placed, "");
+      geometry::validate(probe_, "");
     } catch (const InputError& e) {
       fail(i, e.what());
     }
@@ -134,6 +138,7 @@ class PoseArray {
   py::ssize_t stride_{0};
   bool matrix_{false};
   Eigen::Isometry3d single_{Eigen::Isometry3d::Identity()};
+  mutable PlacedShape probe_{geometry::Sphere{1.0}, Eigen::Isometry3d::Identity(), 0.0};
 };
 
 py::dict distance_many(const ShapeHandle& a, const ShapeHandle& b, const py::handle& poses_a,
