@@ -53,7 +53,8 @@ py::array_t<double> array_of_vector(const Eigen::VectorXd& v) {
 py::array_t<double> waypoint_array(const JointPath& path) {
   py::array_t<double> out({py::ssize_t{path.waypoint_count()}, py::ssize_t{path.dimension()}});
   for (int i = 0; i < path.waypoint_count(); ++i) {
-    std::copy(path.waypoint(i).data(), path.waypoint(i).data() + path.dimension(), out.mutable_data() + i * path.dimension());
+    std::copy(path.waypoint(i).data(), path.waypoint(i).data() + path.dimension(),
+              out.mutable_data() + i * path.dimension());
   }
   return out;
 }
@@ -110,7 +111,8 @@ py::dict frames_of(const std::vector<sim::ReplayFrame>& frames) {
 
 void bind_avoidance(py::module_& m) {
   py::class_<JointPath>(m, "JointPath", "A piecewise-linear path in joint space (rad), arc length s in joint space.")
-      .def(py::init([](const py::handle& waypoints) { return JointPath(waypoints_of(waypoints)); }), py::arg("waypoints"),
+      .def(py::init([](const py::handle& waypoints) { return JointPath(waypoints_of(waypoints)); }),
+           py::arg("waypoints"),
            "From a (K, dof) float64 array of waypoints; raises ValueError naming a non-finite waypoint.")
       .def_property_readonly("dimension", &JointPath::dimension, "Joints.")
       .def_property_readonly("length", &JointPath::length, "Arc length, rad.")
@@ -122,7 +124,8 @@ void bind_avoidance(py::module_& m) {
           "closest_s",
           [](const JointPath& p, const py::handle& q) {
             const std::vector<double> v = vector_of(q, "q");
-            return p.arc_length(p.closest_position(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()))));
+            return p.arc_length(
+                p.closest_position(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()))));
           },
           py::arg("q"), "Arc length of the point of the path nearest to q.");
 
@@ -222,7 +225,8 @@ void bind_avoidance(py::module_& m) {
                                "local re-plan; deterministic given its inputs (and a deadline of 0).")
       .def(py::init([](const robot::RobotModel& model, const std::vector<geometry::PlacedShape>& static_scene,
                        const ControllerConfig& config) {
-             return std::make_unique<ControllerHandle>(ControllerHandle{avoidance::Controller(model, static_scene, config)});
+             return std::make_unique<ControllerHandle>(
+                 ControllerHandle{avoidance::Controller(model, static_scene, config)});
            }),
            py::arg("robot"), py::arg("static_scene") = std::vector<geometry::PlacedShape>{},
            py::arg("config") = ControllerConfig{},
@@ -256,13 +260,17 @@ void bind_avoidance(py::module_& m) {
       .def_property_readonly(
           "robot", [](const ControllerHandle& c) { return c.controller.robot(); }, "The robot (a copy).");
 
-  m.def("default_scenario_yaml", [] { return std::string(sim::default_scenario_yaml()); },
-        "The built-in demo scenario's YAML text (data/scenarios/crossing.yaml).");
-  m.def("policies", [] {
-    py::list out;
-    for (const auto& p : sim::policies()) out.append(py::make_tuple(p.name, p.summary, p.avoids));
-    return out;
-  }, "The built-in policies: (name, summary, avoids) tuples.");
+  m.def(
+      "default_scenario_yaml", [] { return std::string(sim::default_scenario_yaml()); },
+      "The built-in demo scenario's YAML text (data/scenarios/crossing.yaml).");
+  m.def(
+      "policies",
+      [] {
+        py::list out;
+        for (const auto& p : sim::policies()) out.append(py::make_tuple(p.name, p.summary, p.avoids));
+        return out;
+      },
+      "The built-in policies: (name, summary, avoids) tuples.");
 
   m.def(
       "simulate",
@@ -271,7 +279,8 @@ void bind_avoidance(py::module_& m) {
         sim::Scenario scenario = scenario_of(scenario_arg);
         if (!duration.is_none()) {
           const double d = duration.cast<double>();
-          if (!std::isfinite(d) || !(d > 0.0)) throw InputError("simulate: duration: " + std::to_string(d) + ", need > 0");
+          if (!std::isfinite(d) || !(d > 0.0))
+            throw InputError("simulate: duration: " + std::to_string(d) + ", need > 0");
           scenario.duration_s = d;
         }
         const sim::PolicyInfo* policy = sim::find_policy(policy_name);

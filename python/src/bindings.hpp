@@ -47,9 +47,8 @@ void require_finite(const double* values, py::ssize_t count, const std::string& 
 /// A read-only numpy view of `rows` x `cols` values at `data`, kept valid by `owner`.
 template <class T>
 [[nodiscard]] py::array view_of(const T* data, py::ssize_t rows, py::ssize_t cols, const py::handle& owner) {
-  py::array array(py::dtype::of<T>(), {rows, cols}, {static_cast<py::ssize_t>(sizeof(T)) * cols,
-                                                      static_cast<py::ssize_t>(sizeof(T))},
-                  data, owner);
+  py::array array(py::dtype::of<T>(), {rows, cols},
+                  {static_cast<py::ssize_t>(sizeof(T)) * cols, static_cast<py::ssize_t>(sizeof(T))}, data, owner);
   py::detail::array_proxy(array.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
   return array;
 }

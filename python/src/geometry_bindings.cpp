@@ -141,9 +141,8 @@ class PoseArray {
   mutable PlacedShape probe_{geometry::Sphere{1.0}, Eigen::Isometry3d::Identity(), 0.0};
 };
 
-py::dict distance_many(const ShapeHandle& a, const ShapeHandle& b, const py::handle& poses_a,
-                       const py::handle& poses_b, double margin_a, double margin_b, const DistanceOptions& options,
-                       bool warm_start) {
+py::dict distance_many(const ShapeHandle& a, const ShapeHandle& b, const py::handle& poses_a, const py::handle& poses_b,
+                       double margin_a, double margin_b, const DistanceOptions& options, bool warm_start) {
   const PoseArray pa(poses_a, "poses_a");
   const PoseArray pb(poses_b, "poses_b");
   if (pa.count() >= 0 && pb.count() >= 0 && pa.count() != pb.count()) {
@@ -202,8 +201,7 @@ py::dict distance_many(const ShapeHandle& a, const ShapeHandle& b, const py::han
 }  // namespace
 
 void bind_geometry(py::module_& m) {
-  py::class_<Eigen::Isometry3d>(m, "Pose",
-                                "A rigid pose (rotation and translation) of a frame in the world, metres.")
+  py::class_<Eigen::Isometry3d>(m, "Pose", "A rigid pose (rotation and translation) of a frame in the world, metres.")
       .def(py::init([](const py::handle& position, const py::handle& quaternion) {
              Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
              X.translation() = vector3(position, "Pose: position");
@@ -233,8 +231,8 @@ void bind_geometry(py::module_& m) {
             return out;
           },
           "Rotation as a unit quaternion [qx, qy, qz, qw].")
-      .def("inverse", [](const Eigen::Isometry3d& X) -> Eigen::Isometry3d { return X.inverse(); },
-           "The inverse pose.")
+      .def(
+          "inverse", [](const Eigen::Isometry3d& X) -> Eigen::Isometry3d { return X.inverse(); }, "The inverse pose.")
       .def(
           "__mul__", [](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) -> Eigen::Isometry3d { return a * b; },
           py::is_operator(), "Composition: (X_AB * X_BC) = X_AC.")
@@ -245,9 +243,9 @@ void bind_geometry(py::module_& m) {
       .def("__repr__", [](const Eigen::Isometry3d& X) {
         const Eigen::Quaterniond q(X.linear());
         const Eigen::Vector3d t = X.translation();
-        return "Pose(position=[" + std::to_string(t.x()) + ", " + std::to_string(t.y()) + ", " +
-               std::to_string(t.z()) + "], quaternion=[" + std::to_string(q.x()) + ", " + std::to_string(q.y()) +
-               ", " + std::to_string(q.z()) + ", " + std::to_string(q.w()) + "])";
+        return "Pose(position=[" + std::to_string(t.x()) + ", " + std::to_string(t.y()) + ", " + std::to_string(t.z()) +
+               "], quaternion=[" + std::to_string(q.x()) + ", " + std::to_string(q.y()) + ", " + std::to_string(q.z()) +
+               ", " + std::to_string(q.w()) + "])";
       });
 
   py::class_<ShapeHandle>(m, "Shape",
@@ -307,7 +305,8 @@ void bind_geometry(py::module_& m) {
             return PlacedShape{s.shape, pose_from(pose, "Shape.at: pose"), margin_of(margin, "Shape.at: margin")};
           },
           py::arg("pose"), py::arg("margin") = 0.0, "This shape placed at `pose`, grown by `margin` metres.")
-      .def("__repr__", [](const ShapeHandle& s) { return std::string("<veer.Shape ") + shape_type_name(s.shape) + ">"; });
+      .def("__repr__",
+           [](const ShapeHandle& s) { return std::string("<veer.Shape ") + shape_type_name(s.shape) + ">"; });
 
   py::class_<SphereHandle, ShapeHandle>(m, "Sphere", "A ball of `radius` metres about its frame's origin.")
       .def(py::init([](double radius) { return SphereHandle{checked(geometry::Sphere{radius}, "Sphere")}; }),
@@ -429,7 +428,8 @@ void bind_geometry(py::module_& m) {
         "Distances between shape `a` at poses_a[i] and shape `b` at poses_b[i] for every i, in C++ with the GIL "
         "released. Poses: (N, 4, 4) or (N, 7) [x, y, z, qx, qy, qz, qw] float64 arrays, or one pose for every "
         "pair. Returns a dict of arrays: distance, lower_bound, upper_bound (N,), p_a, p_b, normal (N, 3), "
-        "status (N,) uint8 (index into DISTANCE_STATUS), iterations and penetration_iterations (N,). With warm_start each "
+        "status (N,) uint8 (index into DISTANCE_STATUS), iterations and penetration_iterations (N,). With warm_start "
+        "each "
         "query starts from the previous one's simplex (a sequence of nearby poses). Raises ValueError naming "
         "the pose for a non-finite or non-rigid pose.");
 

@@ -51,8 +51,7 @@ DoubleArray as_double_array(const py::handle& object, const std::string& what) {
 void require_finite(const double* values, py::ssize_t count, const std::string& what) {
   for (py::ssize_t i = 0; i < count; ++i) {
     if (!std::isfinite(values[i])) {
-      throw InputError(what + ": element " + std::to_string(i) + " is not finite (" + std::to_string(values[i]) +
-                       ")");
+      throw InputError(what + ": element " + std::to_string(i) + " is not finite (" + std::to_string(values[i]) + ")");
     }
   }
 }

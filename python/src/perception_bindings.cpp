@@ -88,7 +88,8 @@ PointCloud cloud_of(const py::handle& object, const std::string& what) {
     std::memcpy(static_cast<void*>(cloud.points.data()), a.data(), cloud.points.size() * sizeof(Eigen::Vector3f));
   } else if (array.dtype().equal(py::dtype::of<double>())) {
     const auto a = py::array_t<double, py::array::c_style>::ensure(array);
-    for (std::size_t i = 0; i < cloud.points.size(); ++i) cloud.points[i] = Eigen::Vector3d(a.data() + 3 * i).cast<float>();
+    for (std::size_t i = 0; i < cloud.points.size(); ++i)
+      cloud.points[i] = Eigen::Vector3d(a.data() + 3 * i).cast<float>();
   } else {
     throw InputError(what + ": dtype " + array.dtype().attr("name").cast<std::string>() + ", need float32 or float64");
   }
@@ -100,14 +101,16 @@ PointCloud cloud_of(const py::handle& object, const std::string& what) {
 std::vector<geometry::PlacedShape> shapes_of(const py::handle& shapes, const std::string& what) {
   std::vector<geometry::PlacedShape> out;
   for (const py::handle item : shapes) {
-    if (!py::isinstance<geometry::PlacedShape>(item)) throw InputError(what + ": every item must be a veer.PlacedShape");
+    if (!py::isinstance<geometry::PlacedShape>(item))
+      throw InputError(what + ": every item must be a veer.PlacedShape");
     out.push_back(item.cast<const geometry::PlacedShape&>());
   }
   return out;
 }
 
 perception::InnerDeletion inner_deletion_of(const std::string& name) {
-  for (auto m : {perception::InnerDeletion::kPaper, perception::InnerDeletion::kFast, perception::InnerDeletion::kNone}) {
+  for (auto m :
+       {perception::InnerDeletion::kPaper, perception::InnerDeletion::kFast, perception::InnerDeletion::kNone}) {
     if (name == perception::inner_deletion_name(m)) return m;
   }
   throw InputError("PipelineParams.inner_deletion: '" + name + "', need paper, fast or none");
@@ -409,7 +412,8 @@ void bind_perception(py::module_& m) {
       "read_depth_png", [](const std::filesystem::path& path) { return io::read_depth_png(path); }, py::arg("path"),
       "Reads a 16-bit greyscale PNG of millimetres (0 = no return) as a DepthImage.");
   m.def(
-      "write_depth_png", [](const std::filesystem::path& path, const DepthImage& image) { io::write_depth_png(path, image); },
+      "write_depth_png",
+      [](const std::filesystem::path& path, const DepthImage& image) { io::write_depth_png(path, image); },
       py::arg("path"), py::arg("image"), "Writes a DepthImage as a 16-bit greyscale PNG.");
 }
 

@@ -83,7 +83,9 @@ void bind_robot(py::module_& m) {
           "dof", [](const RobotModel& r) { return r.chain.dof(); }, "Number of coordinates of q.")
       .def_property_readonly(
           "link_names",
-          [](const RobotModel& r) { return std::vector<std::string>(r.chain.link_names().begin(), r.chain.link_names().end()); },
+          [](const RobotModel& r) {
+            return std::vector<std::string>(r.chain.link_names().begin(), r.chain.link_names().end());
+          },
           "Link names, base first (fk() returns one pose per link).")
       .def_property_readonly(
           "joint_names", [](const RobotModel& r) { return r.chain.dof_names(); }, "Moving joints, in the order of q.")
@@ -138,7 +140,8 @@ void bind_robot(py::module_& m) {
       "builtin_robot",
       [](const std::string& name, const std::string& collision, double padding) {
         auto model = io::builtin_robot(name, collision_of(collision), padding_of(padding));
-        if (!model) throw InputError("builtin_robot: unknown robot '" + name + "' (known: " + io::builtin_robot_names() + ")");
+        if (!model)
+          throw InputError("builtin_robot: unknown robot '" + name + "' (known: " + io::builtin_robot_names() + ")");
         return *model;
       },
       py::arg("name"), py::arg("collision") = "detailed", py::arg("padding") = 0.0,
