@@ -34,10 +34,12 @@ foreach(file IN LISTS package_files)
   configure_file(veer/${file} ${veer_python_dir}/${file} COPYONLY)
 endforeach()
 
-# Installed under the prefix's site directory for this interpreter (e.g. lib/python3/dist-packages).
+# Installed under the prefix's site directory for this interpreter: lib/python3.11/dist-packages on Debian (whose
+# default scheme, posix_local, writes the /usr/local of its own prefix as a leading "local/", dropped here), so
+# that a /usr/local install is on the system python3's path.
 execute_process(
   COMMAND ${Python3_EXECUTABLE} -c
-          "import sysconfig; print(sysconfig.get_path('platlib', vars={'base': '', 'platbase': ''}).lstrip('/'))"
+          "import sysconfig; p = sysconfig.get_path('platlib', vars={'base': '', 'platbase': ''}).lstrip('/'); print(p.removeprefix('local/'))"
   OUTPUT_VARIABLE veer_python_site OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(VEER_PYTHON_INSTALL_DIR ${veer_python_site} CACHE PATH "Install directory of the Python package, under the prefix")
 install(TARGETS veer_python_module LIBRARY DESTINATION ${VEER_PYTHON_INSTALL_DIR}/veer)
