@@ -136,29 +136,50 @@ void bind_avoidance(py::module_& m) {
           "from_yaml",
           [](const std::string& text) { return io::parse_controller_config(text, "ControllerConfig.from_yaml"); },
           py::arg("text"), "Reads a `controller:` block's YAML text (the fields of docs/avoidance.md).")
-      .def_readwrite("safe_distance_m", &ControllerConfig::safe_distance_m)
-      .def_readwrite("stop_distance_m", &ControllerConfig::stop_distance_m)
-      .def_readwrite("check_distance_m", &ControllerConfig::check_distance_m)
-      .def_readwrite("prediction_horizon_s", &ControllerConfig::prediction_horizon_s)
-      .def_readwrite("min_tracked_speed_mps", &ControllerConfig::min_tracked_speed_mps)
-      .def_readwrite("obstacle_margin_m", &ControllerConfig::obstacle_margin_m)
-      .def_readwrite("static_clearance_m", &ControllerConfig::static_clearance_m)
-      .def_readwrite("local_goal_margin_m", &ControllerConfig::local_goal_margin_m)
-      .def_readwrite("local_goal_resolution", &ControllerConfig::local_goal_resolution)
-      .def_readwrite("resume_distance_m", &ControllerConfig::resume_distance_m)
-      .def_readwrite("min_speed_factor", &ControllerConfig::min_speed_factor)
-      .def_readwrite("planner", &ControllerConfig::planner)
-      .def_readwrite("plan_region_rad", &ControllerConfig::plan_region_rad)
-      .def_readwrite("plan_budget_s", &ControllerConfig::plan_budget_s)
-      .def_readwrite("plan_max_iterations", &ControllerConfig::plan_max_iterations)
-      .def_readwrite("shortcut_attempts", &ControllerConfig::shortcut_attempts)
-      .def_readwrite("seed", &ControllerConfig::seed)
-      .def_readwrite("evade", &ControllerConfig::evade)
-      .def_readwrite("evade_speed_scale", &ControllerConfig::evade_speed_scale)
-      .def_readwrite("use_octree", &ControllerConfig::use_octree)
-      .def_readwrite("stale_timeout_s", &ControllerConfig::stale_timeout_s)
-      .def_readwrite("deadline_s", &ControllerConfig::deadline_s)
-      .def_readwrite("max_path_checks", &ControllerConfig::max_path_checks)
+      .def_readwrite("safe_distance_m", &ControllerConfig::safe_distance_m,
+                     "Clearance the method keeps (m, > 0); below it the arm slows down.")
+      .def_readwrite("stop_distance_m", &ControllerConfig::stop_distance_m,
+                     "Protective stop below this clearance (m, >= 0, < safe distance).")
+      .def_readwrite("check_distance_m", &ControllerConfig::check_distance_m,
+                     "The path ahead is checked within this clearance (m, >= safe distance).")
+      .def_readwrite("prediction_horizon_s", &ControllerConfig::prediction_horizon_s,
+                     "Look-ahead of the obstacle motion (s, >= 0; 0 = off).")
+      .def_readwrite("min_tracked_speed_mps", &ControllerConfig::min_tracked_speed_mps,
+                     "Obstacles slower than this count as still (m/s).")
+      .def_readwrite("obstacle_margin_m", &ControllerConfig::obstacle_margin_m,
+                     "Growth of every perceived obstacle (m, >= 0).")
+      .def_readwrite("static_clearance_m", &ControllerConfig::static_clearance_m,
+                     "Clearance a re-planned path keeps from the static scene (m).")
+      .def_readwrite("local_goal_margin_m", &ControllerConfig::local_goal_margin_m,
+                     "Extra clearance of the local goal over the safe distance (m).")
+      .def_readwrite("local_goal_resolution", &ControllerConfig::local_goal_resolution,
+                     "Resolution of the local-goal search along the path (rad, > 0).")
+      .def_readwrite("resume_distance_m", &ControllerConfig::resume_distance_m,
+                     "Clearance to resume after a protective stop (m, >= stop distance).")
+      .def_readwrite("min_speed_factor", &ControllerConfig::min_speed_factor,
+                     "Slowest speed factor near an obstacle on a free path, (0, 1].")
+      .def_readwrite("planner", &ControllerConfig::planner, "OMPL planner of the local re-plan, e.g. " RRTConnect ".")
+      .def_readwrite("plan_region_rad", &ControllerConfig::plan_region_rad,
+                     "The re-plan samples within this much of the start-goal box (rad, > 0).")
+      .def_readwrite("plan_budget_s", &ControllerConfig::plan_budget_s,
+                     "Wall-clock budget of one local re-plan (s, > 0).")
+      .def_readwrite("plan_max_iterations", &ControllerConfig::plan_max_iterations,
+                     "Cap on planner iterations (0 = none).")
+      .def_readwrite("shortcut_attempts", &ControllerConfig::shortcut_attempts,
+                     "Random shortcut attempts on a local path.")
+      .def_readwrite("seed", &ControllerConfig::seed, "Seed of the re-planner: same inputs and seed, same decisions.")
+      .def_readwrite("evade", &ControllerConfig::evade,
+                     "Step aside instead of holding a stop where an obstacle is coming.")
+      .def_readwrite("evade_speed_scale", &ControllerConfig::evade_speed_scale,
+                     "Speed of a step aside, fraction of the velocity limits, (0, 1].")
+      .def_readwrite("use_octree", &ControllerConfig::use_octree,
+                     "Confirm hull contacts against the octree's voxels (FCL).")
+      .def_readwrite("stale_timeout_s", &ControllerConfig::stale_timeout_s,
+                     "No usable frame for longer than this stops the arm (s, > 0).")
+      .def_readwrite("deadline_s", &ControllerConfig::deadline_s,
+                     "A step computing longer than this stops the arm (s, >= 0; 0 = off).")
+      .def_readwrite("max_path_checks", &ControllerConfig::max_path_checks,
+                     "Samples a path check may spend before it counts as a collision (> 0).")
       .def(
           "validate", [](const ControllerConfig& c) { c.validate("ControllerConfig"); },
           "Raises ValueError naming the field when a value is out of range.");
