@@ -158,7 +158,7 @@ void bind_avoidance(py::module_& m) {
                      "Clearance to resume after a protective stop (m, >= stop distance).")
       .def_readwrite("min_speed_factor", &ControllerConfig::min_speed_factor,
                      "Slowest speed factor near an obstacle on a free path, (0, 1].")
-      .def_readwrite("planner", &ControllerConfig::planner, "OMPL planner of the local re-plan, e.g. " RRTConnect ".")
+      .def_readwrite("planner", &ControllerConfig::planner, "OMPL planner of the local re-plan, e.g. RRTConnect.")
       .def_readwrite("plan_region_rad", &ControllerConfig::plan_region_rad,
                      "The re-plan samples within this much of the start-goal box (rad, > 0).")
       .def_readwrite("plan_budget_s", &ControllerConfig::plan_budget_s,
