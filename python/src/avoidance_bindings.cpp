@@ -299,6 +299,9 @@ void bind_avoidance(py::module_& m) {
          const py::object& resolution, const py::object& html, bool timing, bool frames) {
         sim::Scenario scenario = scenario_of(scenario_arg);
         if (!duration.is_none()) {
+          if (!py::isinstance<py::float_>(duration) && !py::isinstance<py::int_>(duration)) {
+            throw InputError("simulate: duration: need a number of seconds");
+          }
           const double d = duration.cast<double>();
           if (!std::isfinite(d) || !(d > 0.0))
             throw InputError("simulate: duration: " + std::to_string(d) + ", need > 0");
@@ -313,7 +316,12 @@ void bind_avoidance(py::module_& m) {
         sim::RunOptions run;
         run.record_replay = !html.is_none() || frames;
         if (!resolution.is_none()) {
-          const auto wh = resolution.cast<std::pair<int, int>>();
+          std::pair<int, int> wh;
+          try {
+            wh = resolution.cast<std::pair<int, int>>();
+          } catch (const py::cast_error&) {
+            throw InputError("simulate: resolution: need (width, height)");
+          }
           if (wh.first < 16 || wh.second < 16 || wh.first > 4096 || wh.second > 4096) {
             throw InputError("simulate: resolution: need (width, height) with 16..4096 pixels each");
           }

@@ -128,6 +128,10 @@ def test_simulate_frames_html_and_the_built_in_demo(tmp_path):
 def test_simulate_from_a_dict_and_bad_scenarios(repo, tmp_path):
     with pytest.raises(ValueError, match="unknown policy 'magic'"):
         veer.simulate(None, policy="magic")
+    with pytest.raises(ValueError, match="resolution: need"):
+        veer.simulate(None, resolution="128x106")
+    with pytest.raises(ValueError, match="duration"):
+        veer.simulate(None, duration=-1.0)
     with pytest.raises(ValueError, match="scenario \\(dict\\)"):
         veer.simulate({"name": "empty"})
     with pytest.raises(ValueError, match="missing.yaml"):
