@@ -408,11 +408,13 @@ void bind_geometry(py::module_& m) {
       "`options` (DistanceOptions) sets tolerances, cutoff and the iteration cap.");
   m.def(
       "distance",
-      [](const PlacedShape& a, const PlacedShape& b, DistanceCache& cache) {
+      [](const PlacedShape& a, const PlacedShape& b, DistanceCache* cache) {
         static const DistanceOptions defaults;
-        return geometry::distance(a, b, defaults, cache);
+        return geometry::distance(a, b, defaults, *cache);
       },
-      py::arg("a"), py::arg("b"), py::arg("cache"));
+      // A pointer that refuses None (a reference would throw inside pybind11 for None, slowly, before the next
+      // overload takes it).
+      py::arg("a"), py::arg("b"), py::arg("cache").none(false));
   m.def(
       "distance",
       [](const PlacedShape& a, const PlacedShape& b, DistanceCache* cache, const DistanceOptions* options) {
