@@ -1,0 +1,26 @@
+# The ROS 1 nodes. ROS headers stay in this directory (and in apps/veer/commands/replay_bag.cpp): veer's
+# library never sees them.
+find_library(VEER_ROSLZ4_LIBRARY roslz4)
+
+# ROS 1's generated message headers do not compile as C++20 (std::allocator<void>::rebind is gone), veer's need
+# it: the files that include ROS headers are C++17 and see veer only through plain structs (src/plain_messages.hpp).
+set(VEER_ROS_CXX17_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/ros_convert.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/veer_node.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/veer_sim_node.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/bag_reader.cpp)
+set_source_files_properties(${VEER_ROS_CXX17_SOURCES} PROPERTIES COMPILE_OPTIONS "-std=c++17")
+
+# The node's logic and the message conversions, shared by veer_node and `veer replay-bag`.
+add_library(veer_ros_node_core STATIC src/messages.cpp src/avoidance_node.cpp src/ros_convert.cpp)
+target_include_directories(veer_ros_node_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(veer_ros_node_core PUBLIC veer::veer PkgConfig::VEER_ROS)
+veer_target_defaults(veer_ros_node_core)
+
+veer_add_executable(veer_node SOURCES src/veer_node.cpp DEPS veer_ros_node_core)
+veer_add_executable(veer_sim_node SOURCES src/veer_sim_node.cpp
+  DEPS veer_ros_node_core ${VEER_ROSBAG_LIBRARY} ${VEER_ROSLZ4_LIBRARY})
+install(TARGETS veer_node veer_sim_node RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/veer)
+install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/veer)
+install(DIRECTORY launch DESTINATION ${CMAKE_INSTALL_DATADIR}/veer)
+
+if(VEER_BUILD_TESTS)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/ros ${PROJECT_BINARY_DIR}/tests/ros)
+endif()

@@ -1,0 +1,459 @@
+// The avoidance node's state and steps (see avoidance_node.hpp).
+#include "avoidance_node.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <span>
+
+#include "messages.hpp"
+#include "veer/avoidance/controller.hpp"
+#include "veer/error.hpp"
+#include "veer/perception/obstacle_pipeline.hpp"
+#include "veer/planning/joint_path.hpp"
+#include "veer/planning/time_parameterization.hpp"
+#include "veer/robot/collision_model.hpp"
+#include "veer/robot/forward_kinematics.hpp"
+#include "veer/sim/avoidance_policy.hpp"
+#include "veer/sim/empty_cell.hpp"
+#include "veer/io/builtin_robot.hpp"
+#include "veer/io/controller_config_file.hpp"
+#include "veer/io/scenario_file.hpp"
+#include "veer/robot/urdf.hpp"
+#include "veer/sim/default_scenario.hpp"
+#include "veer/sim/prepare_scenario.hpp"
+
+namespace veer::rosnode {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+std::string number(double x) {
+  if (std::isnan(x)) return "none";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+std::pair<std::string, std::string> value(const std::string& key, const std::string& text) { return {key, text}; }
+
+double seconds_between(const plain::Time& later, const plain::Time& earlier) {
+  return static_cast<double>(static_cast<std::int64_t>(later.sec) - static_cast<std::int64_t>(earlier.sec)) +
+         1e-9 * (static_cast<double>(later.nsec) - static_cast<double>(earlier.nsec));
+}
+
+
+
+std::span<const double> as_span(const Eigen::VectorXd& v) {
+  return {v.data(), static_cast<std::size_t>(v.size())};
+}
+
+// Time (s) at which the parameterisation reaches arc length s: bisection on the monotone s(t).
+double time_at_arc_length(const planning::TimeParameterization& tp, double s) {
+  double lo = tp.start_time(), hi = tp.end_time();
+  for (int i = 0; i < 60 && hi - lo > 1e-9; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (tp.path_state_at(mid).s < s ? lo : hi) = mid;
+  }
+  return hi - tp.start_time();
+}
+
+// Everything the node is configured with.
+struct NodeSetup {
+  explicit NodeSetup(robot::RobotModel model) : robot(std::move(model)) {}
+
+  robot::RobotModel robot;                          // chain and link shapes (padding included)
+  std::vector<geometry::PlacedShape> static_scene;  // known static shapes, base frame
+  // Learn the static shapes as the empty cell from the first frame's camera and pose (simulated cells: a real
+  // cell's static scene is its crop box and known shapes).
+  bool learn_static_shapes{false};
+  perception::PipelineParams perception;
+  avoidance::ControllerConfig controller;
+  double speed_scale{0.5};
+  Eigen::VectorXd max_acceleration;
+  double min_depth_m{0.5};
+  double max_depth_m{4.5};
+  double camera_timeout_s{0.15};
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+NodeSetup setup_from_scenario(const sim::Scenario& scenario) {
+  NodeSetup setup(scenario.robot);
+  scenario.scene.static_shapes(setup.static_scene);
+  setup.learn_static_shapes = !setup.static_scene.empty();
+  setup.perception = scenario.perception;
+  setup.controller = sim::scenario_controller_config(scenario);
+  setup.speed_scale = scenario.speed_scale;
+  setup.max_acceleration = scenario.max_acceleration;
+  const perception::CameraModel camera = scenario.camera.model();
+  setup.min_depth_m = camera.min_depth;
+  setup.max_depth_m = camera.max_depth;
+  return setup;
+}
+
+NodeSetup load_setup(const NodeParams& p) {
+  std::optional<NodeSetup> setup;
+  if (!p.scenario.empty()) {
+    sim::Scenario s = p.scenario == "builtin" ? io::parse_scenario(sim::default_scenario_yaml(),
+                                                                   std::string(sim::default_scenario_source()), ".")
+                                              : io::read_scenario_file(p.scenario);
+    setup.emplace(setup_from_scenario(sim::prepare_scenario(std::move(s))));
+  } else {
+    if (!p.urdf_text.empty()) {
+      if (p.base_link.empty() || p.tip_link.empty()) {
+        throw InputError("robot_description: ~base_link and ~tip_link name the chain to use");
+      }
+      setup.emplace(robot::parse_urdf(p.urdf_text, p.base_link, p.tip_link, {}, "robot_description"));
+    } else {
+      const std::string name = p.robot.empty() ? "baxter_left" : p.robot;
+      auto model = io::builtin_robot(name);
+      if (!model) throw InputError("~robot: unknown built-in robot '" + name + "' (known: " + io::builtin_robot_names() + ")");
+      setup.emplace(std::move(*model));
+    }
+    if (!p.crop_min.empty() || !p.crop_max.empty()) {
+      if (p.crop_min.size() != 3 || p.crop_max.size() != 3) throw InputError("~crop_min, ~crop_max: three values each");
+      setup->perception.crop_W = Eigen::AlignedBox3d(Eigen::Vector3d(p.crop_min[0], p.crop_min[1], p.crop_min[2]),
+                                                     Eigen::Vector3d(p.crop_max[0], p.crop_max[1], p.crop_max[2]));
+    }
+    try {
+      setup->perception.validate();
+    } catch (const InputError& e) {
+      throw InputError(std::string("~crop_min/~crop_max: ") + e.what());
+    }
+  }
+  if (!p.controller_config.empty()) {
+    setup->controller = io::parse_controller_config(read_text(p.controller_config), p.controller_config, setup->controller);
+  }
+  if (p.speed_scale) setup->speed_scale = *p.speed_scale;
+  if (p.camera_timeout_s) setup->camera_timeout_s = *p.camera_timeout_s;
+  if (!(setup->speed_scale > 0.0 && setup->speed_scale <= 1.0)) throw InputError("~speed_scale: must be in (0, 1]");
+  if (!(setup->camera_timeout_s > 0.0)) throw InputError("~camera_timeout: must be > 0");
+  return std::move(*setup);
+}
+
+}  // namespace
+
+struct AvoidanceNode::Impl {
+  explicit Impl(NodeSetup s)
+      : setup(std::move(s)),
+        pipeline(setup.perception),
+        controller(setup.robot, setup.static_scene, setup.controller),
+        poses(setup.robot.chain),
+        names(setup.robot.chain.dof_names()) {
+    pipeline.add_static_shapes(setup.static_scene);
+    if (setup.max_acceleration.size() != setup.robot.chain.dof()) {
+      setup.max_acceleration = Eigen::VectorXd::Constant(setup.robot.chain.dof(), sim::kDefaultMaxAcceleration);
+    }
+    const auto v = setup.robot.chain.velocity_limits();
+    limits.max_velocity = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+    limits.max_acceleration = setup.max_acceleration;
+  }
+
+  // The arm's own link shapes at the newest joint state, for the pipeline's self filter.
+  std::vector<geometry::PlacedShape> arm_shapes() {
+    robot::forward_kinematics(setup.robot.chain, as_span(q), poses);
+    return robot::placed_shapes(setup.robot.collision, poses);
+  }
+
+  std::string frame_checks(int width, int height, const std::string& what) {
+    if (!camera) return "no CameraInfo received yet for this " + what;
+    if (camera->width != width || camera->height != height) {
+      return what + " is " + std::to_string(width) + "x" + std::to_string(height) + " but its CameraInfo says " +
+             std::to_string(camera->width) + "x" + std::to_string(camera->height);
+    }
+    if (!have_state) return "no joint state received yet to remove the arm from the " + what;
+    return "";
+  }
+
+  void finish_frame(const plain::Time& stamp, double seconds, plain::Diagnostics& ack) {
+    new_frame = true;
+    have_frame = true;
+    frame_stamp = stamp;
+    frame_cycle_s = seconds;
+    faults.erase("camera");
+    ack.header.stamp = stamp;
+    plain::Diagnostics& status = ack;
+    status.name = "veer: frame";
+    status.hardware_id = setup.robot.chain.name();
+    const bool usable = set.status == perception::FrameStatus::kOk || set.status == perception::FrameStatus::kHullFallback;
+    status.level = usable ? 0 : 1;
+    status.message = perception::frame_status_name(set.status);
+    status.values = {value("trigger", "frame"), value("frame_status", perception::frame_status_name(set.status)),
+                     value("obstacles", std::to_string(set.obstacles.size())),
+                     value("pipeline_ms", number(seconds * 1e3))};
+  }
+
+  plain::JointTrajectory command(const avoidance::Decision& d, const plain::Time& stamp) const {
+    plain::JointTrajectory msg;
+    msg.header.stamp = stamp;
+    msg.joint_names = names;
+    const auto point = [&](const Eigen::VectorXd& p, double t) {
+      plain::TrajectoryPoint pt;
+      pt.positions.assign(p.data(), p.data() + p.size());
+      pt.velocities.assign(static_cast<std::size_t>(p.size()), 0.0);
+      pt.time_from_start = t;
+      msg.points.push_back(pt);
+    };
+    const Eigen::VectorXd hold = have_state ? q : Eigen::VectorXd::Zero(setup.robot.chain.dof());
+    if (d.action == avoidance::Action::kStop || !path) {
+      point(hold, 0.0);  // hold where the arm is: the robot's controller brakes at its limits
+      return msg;
+    }
+    std::vector<Eigen::VectorXd> waypoints;
+    double scale = setup.speed_scale;
+    if (d.action == avoidance::Action::kNewPath && d.path) {
+      waypoints = d.path->waypoints();
+      if (d.path_speed_scale > 0.0) scale = d.path_speed_scale;
+    } else {
+      waypoints.push_back(q);
+      const planning::PathPosition at = path->closest_position(q);
+      for (int i = at.segment + 1; i < path->waypoint_count(); ++i) waypoints.push_back(path->waypoint(i));
+      if (d.action == avoidance::Action::kScaleSpeed) scale *= d.speed_factor;
+    }
+    try {
+      const planning::JointPath timed(waypoints);
+      const planning::TimeParameterization tp(timed, limits, std::clamp(scale, 1e-3, 1.0));
+      for (int i = 0; i < timed.waypoint_count(); ++i) {
+        point(timed.waypoint(i), time_at_arc_length(tp, timed.arc_length_at_waypoint(i)));
+      }
+    } catch (const InputError&) {
+      msg.points.clear();
+      point(hold, 0.0);
+    }
+    return msg;
+  }
+
+  StepAnswer answer(avoidance::Decision d, const plain::Time& stamp, const std::string& trigger, double step_s) {
+    StepAnswer a;
+    a.used_new_frame = new_frame && trigger == "joint_states";
+    a.frame_stamp = have_frame ? frame_stamp : plain::Time{};
+    a.cycle_s = a.used_new_frame ? frame_cycle_s + step_s : step_s;
+    a.command = command(d, stamp);
+    a.diagnostics.header.stamp = stamp;
+    plain::Diagnostics& status = a.diagnostics;
+    status.name = "veer: avoidance";
+    status.hardware_id = setup.robot.chain.name();
+    switch (d.action) {
+      case avoidance::Action::kFollow:
+        status.level = 0;
+        break;
+      case avoidance::Action::kNewPath:
+      case avoidance::Action::kScaleSpeed:
+        status.level = 1;
+        break;
+      case avoidance::Action::kStop:
+        status.level = 2;
+        break;
+    }
+    status.message = std::string(avoidance::to_string(d.action)) + " (" + avoidance::to_string(d.reason) + ")";
+    std::string fault_text;
+    for (const auto& [input, problem] : faults) fault_text += (fault_text.empty() ? "" : "; ") + input + ": " + problem;
+    status.values = {value("trigger", trigger),
+                     value("action", avoidance::to_string(d.action)),
+                     value("reason", avoidance::to_string(d.reason)),
+                     value("speed_factor", number(d.speed_factor)),
+                     value("path_speed_scale", number(d.path_speed_scale)),
+                     value("clearance_m", d.closest ? number(d.closest->distance) : "none"),
+                     value("frame_stamp", have_frame ? number(frame_stamp.seconds()) : "none"),
+                     value("frame_age_ms", have_frame ? number(seconds_between(stamp, frame_stamp) * 1e3) : "none"),
+                     value("cycle_ms", number(a.cycle_s * 1e3)),
+                     value("obstacles", have_frame ? std::to_string(set.obstacles.size()) : "0"),
+                     value("faults", fault_text.empty() ? "none" : fault_text)};
+    a.action = avoidance::to_string(d.action);
+    a.reason = avoidance::to_string(d.reason);
+    if (trigger == "joint_states") new_frame = false;
+    return a;
+  }
+
+  static avoidance::Decision stop_decision(avoidance::Reason reason) {
+    avoidance::Decision d;
+    d.action = avoidance::Action::kStop;
+    d.reason = reason;
+    d.speed_factor = 0.0;
+    return d;
+  }
+
+  NodeSetup setup;
+  perception::ObstaclePipeline pipeline;
+  avoidance::Controller controller;
+  robot::LinkPoses poses;
+  std::vector<std::string> names;
+  planning::JointMotionLimits limits;
+  bool learned{false};
+
+  std::optional<perception::CameraModel> camera;
+  perception::DepthImage image;
+  perception::PointCloud cloud;
+  perception::ObstacleSet set;
+  bool have_frame{false};
+  bool new_frame{false};
+  plain::Time frame_stamp;
+  double frame_cycle_s{0.0};
+
+  std::optional<planning::JointPath> path;
+  std::optional<Eigen::VectorXd> goal;
+  Eigen::VectorXd q, qdot;
+  bool have_state{false};
+  plain::Time state_stamp;
+  std::map<std::string, std::string> faults;  // input -> its latched problem
+};
+
+AvoidanceNode::AvoidanceNode(const NodeParams& params) : impl_(std::make_unique<Impl>(load_setup(params))) {
+  if (params.goal.empty()) return;
+  const robot::KinematicChain& chain = impl_->setup.robot.chain;
+  const Eigen::VectorXd goal = Eigen::Map<const Eigen::VectorXd>(params.goal.data(), static_cast<Eigen::Index>(params.goal.size()));
+  if (goal.size() != chain.dof()) {
+    throw InputError("~goal: " + std::to_string(goal.size()) + " values instead of " + std::to_string(chain.dof()));
+  }
+  if (!goal.allFinite() || !chain.within_limits(as_span(goal))) throw InputError("~goal: not finite or outside the joint limits");
+  impl_->goal = goal;  // the task becomes the straight line from the first joint state to it
+}
+AvoidanceNode::~AvoidanceNode() = default;
+
+const std::vector<std::string>& AvoidanceNode::joint_names() const { return impl_->names; }
+
+plain::Time AvoidanceNode::last_state_stamp() const { return impl_->state_stamp; }
+
+void AvoidanceNode::input_fault(const std::string& input, const std::string& problem) {
+  impl_->faults[input] = problem;
+}
+
+std::string AvoidanceNode::on_camera_info(const plain::CameraInfo& msg) {
+  Impl& s = *impl_;
+  perception::CameraModel camera;
+  std::string problem = read_camera_info(msg, s.setup.min_depth_m, s.setup.max_depth_m, camera);
+  if (problem.empty()) {
+    try {
+      camera.validate("camera_info");
+    } catch (const InputError& e) {
+      problem = e.what();
+    }
+  }
+  if (!problem.empty()) {
+    s.faults["camera"] = problem;
+    s.camera.reset();
+    return problem;
+  }
+  s.camera = camera;
+  return "";
+}
+
+std::string AvoidanceNode::on_depth_image(const plain::Image& msg, const plain::Transform& pose,
+                                          plain::Diagnostics& ack) {
+  Impl& s = *impl_;
+  Eigen::Isometry3d X_WC;
+  std::string problem = read_transform(pose, X_WC);
+  if (problem.empty()) problem = read_depth_image(msg, s.image);
+  if (problem.empty()) problem = s.frame_checks(s.image.width, s.image.height, "image");
+  if (!problem.empty()) {
+    s.faults["camera"] = problem;
+    return problem;
+  }
+  if (s.setup.learn_static_shapes && !s.learned) {
+    sim::learn_empty_cell(s.pipeline, s.setup.static_scene, *s.camera, X_WC);
+    s.learned = true;
+  }
+  const std::vector<geometry::PlacedShape> arm = s.arm_shapes();
+  const auto start = Clock::now();
+  s.pipeline.process(s.image, *s.camera, X_WC, arm, msg.header.stamp.seconds(), s.set);
+  s.finish_frame(msg.header.stamp, seconds_since(start), ack);
+  return "";
+}
+
+std::string AvoidanceNode::on_point_cloud(const plain::PointCloud2& msg, const plain::Transform& pose,
+                                          plain::Diagnostics& ack) {
+  Impl& s = *impl_;
+  Eigen::Isometry3d X_WS;
+  std::string problem = read_transform(pose, X_WS);
+  if (problem.empty()) problem = read_point_cloud(msg, s.cloud);
+  if (problem.empty() && !s.have_state) problem = "no joint state received yet to remove the arm from the cloud";
+  if (!problem.empty()) {
+    s.faults["camera"] = problem;
+    return problem;
+  }
+  const std::vector<geometry::PlacedShape> arm = s.arm_shapes();
+  const auto start = Clock::now();
+  s.pipeline.process(s.cloud, X_WS, arm, msg.header.stamp.seconds(), s.set);
+  s.finish_frame(msg.header.stamp, seconds_since(start), ack);
+  return "";
+}
+
+std::string AvoidanceNode::on_task(const plain::JointTrajectory& msg) {
+  Impl& s = *impl_;
+  std::vector<Eigen::VectorXd> waypoints;
+  std::string problem = read_task(msg, s.setup.robot.chain, waypoints);
+  s.goal.reset();
+  s.path.reset();
+  if (!problem.empty()) {
+    s.faults["task"] = problem;
+    return problem;
+  }
+  s.faults.erase("task");
+  s.path.emplace(std::move(waypoints));
+  return "";
+}
+
+std::string AvoidanceNode::on_joint_state(const plain::JointState& msg, StepAnswer& answer) {
+  Impl& s = *impl_;
+  Eigen::VectorXd q, qdot;
+  const std::string problem = read_joint_state(msg, s.setup.robot.chain, q, qdot);
+  if (!problem.empty()) {
+    s.faults["joint_states"] = problem;
+    answer = s.answer(Impl::stop_decision(avoidance::Reason::kInvalidState), msg.header.stamp, "joint_states", 0.0);
+    return problem;
+  }
+  s.faults.erase("joint_states");
+  s.q = std::move(q);
+  s.qdot = std::move(qdot);
+  s.have_state = true;
+  s.state_stamp = msg.header.stamp;
+  if (s.goal) {
+    s.path.emplace(std::vector<Eigen::VectorXd>{s.q, *s.goal});
+    s.goal.reset();
+  }
+  if (!s.faults.empty() || !s.path) {
+    const bool camera_fault = s.faults.count("camera") > 0;
+    answer = s.answer(
+        Impl::stop_decision(camera_fault ? avoidance::Reason::kUnusableFrame : avoidance::Reason::kInvalidState),
+        msg.header.stamp, "joint_states", 0.0);
+    return "";
+  }
+  if (s.have_frame && seconds_between(msg.header.stamp, s.frame_stamp) > s.setup.camera_timeout_s) {
+    answer = s.answer(Impl::stop_decision(avoidance::Reason::kStaleData), msg.header.stamp, "joint_states", 0.0);
+    return "";
+  }
+  avoidance::ControllerInput in;
+  in.t_s = msg.header.stamp.seconds();
+  in.q = as_span(s.q);
+  in.qdot = as_span(s.qdot);
+  in.path = &*s.path;
+  in.path_s = std::numeric_limits<double>::quiet_NaN();
+  in.obstacles = s.have_frame ? &s.set : nullptr;
+  in.new_frame = s.new_frame;
+  const auto start = Clock::now();
+  avoidance::Decision d = s.controller.step(in);
+  const double step_s = seconds_since(start);
+  if (d.action == avoidance::Action::kNewPath && d.path) s.path = *d.path;
+  answer = s.answer(std::move(d), msg.header.stamp, "joint_states", step_s);
+  return "";
+}
+
+StepAnswer AvoidanceNode::stop(const plain::Time& stamp, const std::string& why) {
+  StepAnswer a = impl_->answer(Impl::stop_decision(avoidance::Reason::kStaleData), stamp, "watchdog", 0.0);
+  a.diagnostics.values.push_back(value("watchdog", why));
+  return a;
+}
+
+}  // namespace veer::rosnode

@@ -1,0 +1,233 @@
+// veer_node: the avoidance controller as a ROS 1 node. Depth images (with CameraInfo) or point clouds, the camera
+// pose from tf, joint states and a task in; a command for the arm and the status out. Topics, parameters and the
+// fail-safe rules: docs/ros.md.
+#include <ros/ros.h>
+#include <std_msgs/Float64MultiArray.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "avoidance_node.hpp"
+#include "ros_convert.hpp"
+#include "veer/error.hpp"
+
+namespace veer::rosnode {
+namespace {
+
+// The node's parameters (docs/ros.md).
+NodeParams load_params(ros::NodeHandle& pn) {
+  NodeParams p;
+  pn.getParam("scenario", p.scenario);
+  pn.getParam("robot", p.robot);
+  if (p.robot.empty()) ros::param::get("robot_description", p.urdf_text);
+  pn.getParam("base_link", p.base_link);
+  pn.getParam("tip_link", p.tip_link);
+  pn.getParam("controller_config", p.controller_config);
+  pn.getParam("crop_min", p.crop_min);
+  pn.getParam("crop_max", p.crop_max);
+  pn.getParam("goal", p.goal);
+  double x = 0.0;
+  if (pn.getParam("speed_scale", x)) p.speed_scale = x;
+  if (pn.getParam("camera_timeout", x)) p.camera_timeout_s = x;
+  return p;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size())));
+  return v[std::clamp<std::size_t>(rank, 1, v.size()) - 1];
+}
+
+class VeerNode {
+ public:
+  VeerNode(ros::NodeHandle& nh, ros::NodeHandle& pn, const NodeParams& params)
+      : node_(params), listener_(tf_buffer_) {
+    base_frame_ = pn.param<std::string>("base_frame", "base");
+    state_timeout_s_ = pn.param("state_timeout", 0.1);
+    stats_file_ = pn.param<std::string>("stats_file", "");
+    const std::string output = pn.param<std::string>("output", "trajectory");
+    if (output != "trajectory" && output != "position") {
+      throw InputError("~output: '" + output + "' is neither 'trajectory' nor 'position'");
+    }
+    position_output_ = output == "position";
+    control_period_s_ = 1.0 / pn.param("control_rate", 100.0);
+    command_pub_ = position_output_ ? nh.advertise<std_msgs::Float64MultiArray>("command", 10)
+                                    : nh.advertise<trajectory_msgs::JointTrajectory>("command", 10);
+    diagnostics_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("diagnostics", 50);
+    const auto hints = ros::TransportHints().tcpNoDelay();
+    subs_.push_back(nh.subscribe("depth/image", 2, &VeerNode::on_image, this, hints));
+    subs_.push_back(nh.subscribe("depth/camera_info", 2, &VeerNode::on_camera_info, this, hints));
+    subs_.push_back(nh.subscribe("points", 2, &VeerNode::on_cloud, this, hints));
+    subs_.push_back(nh.subscribe("joint_states", 10, &VeerNode::on_joint_state, this, hints));
+    subs_.push_back(nh.subscribe("task", 2, &VeerNode::on_task, this, hints));
+    watchdog_ = nh.createTimer(ros::Duration(control_period_s_), &VeerNode::on_watchdog, this);
+  }
+
+  ~VeerNode() { write_stats(); }
+  VeerNode(const VeerNode&) = delete;
+  VeerNode& operator=(const VeerNode&) = delete;
+
+ private:
+  // One error per topic and problem: repeated bad messages do not flood the log; a good one re-arms it.
+  void report(const std::string& topic, const std::string& problem) {
+    if (problem.empty()) {
+      logged_.erase(topic);
+      return;
+    }
+    ++errors_;
+    if (logged_[topic] == problem) return;
+    logged_[topic] = problem;
+    ROS_ERROR("%s: %s; stopping the arm", topic.c_str(), problem.c_str());
+  }
+
+  std::optional<plain::Transform> camera_pose(const std::string& frame) {
+    try {
+      const auto tf = tf_buffer_.lookupTransform(base_frame_, frame, ros::Time(0));
+      report("tf", "");
+      return from_ros(tf.transform);
+    } catch (const tf2::TransformException& e) {
+      report("tf", "no transform " + base_frame_ + " <- '" + frame + "': " + e.what());
+      return std::nullopt;
+    }
+  }
+
+  void on_camera_info(const sensor_msgs::CameraInfo::ConstPtr& msg) {
+    report(subs_[1].getTopic(), node_.on_camera_info(from_ros(*msg)));
+  }
+
+  void on_image(const sensor_msgs::Image::ConstPtr& msg) {
+    const auto X_WC = camera_pose(msg->header.frame_id);
+    if (!X_WC) {
+      node_.input_fault("camera", "no camera pose from tf");
+      return;
+    }
+    plain::Diagnostics ack;
+    const std::string problem = node_.on_depth_image(from_ros(*msg), *X_WC, ack);
+    report(subs_[0].getTopic(), problem);
+    if (problem.empty()) diagnostics_pub_.publish(to_ros(ack));
+  }
+
+  void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+    const auto X_WS = camera_pose(msg->header.frame_id);
+    if (!X_WS) {
+      node_.input_fault("camera", "no sensor pose from tf");
+      return;
+    }
+    plain::Diagnostics ack;
+    const std::string problem = node_.on_point_cloud(from_ros(*msg), *X_WS, ack);
+    report(subs_[2].getTopic(), problem);
+    if (problem.empty()) diagnostics_pub_.publish(to_ros(ack));
+  }
+
+  void on_task(const trajectory_msgs::JointTrajectory::ConstPtr& msg) {
+    report(subs_[4].getTopic(), node_.on_task(from_ros(*msg)));
+  }
+
+  void on_joint_state(const sensor_msgs::JointState::ConstPtr& msg) {
+    StepAnswer answer;
+    report(subs_[3].getTopic(), node_.on_joint_state(from_ros(*msg), answer));
+    publish(answer);
+  }
+
+  // No joint states for longer than state_timeout: the arm's state is unknown, stop it.
+  void on_watchdog(const ros::TimerEvent&) {
+    const ros::Time now = ros::Time::now();
+    const ros::Time last = to_ros(node_.last_state_stamp());
+    if (last.isZero() || (now - last).toSec() <= state_timeout_s_) {
+      watchdog_stopped_ = false;
+      return;
+    }
+    if (!watchdog_stopped_) ROS_ERROR("joint_states: no message for %.3f s; stopping the arm", (now - last).toSec());
+    watchdog_stopped_ = true;
+    publish(node_.stop(from_ros(now), "no joint states"));
+  }
+
+  void publish(const StepAnswer& a) {
+    const trajectory_msgs::JointTrajectory command = to_ros(a.command);
+    if (position_output_) {
+      command_pub_.publish(position_setpoint(command));
+    } else {
+      command_pub_.publish(command);
+    }
+    const double latency_s = (ros::Time::now() - to_ros(a.frame_stamp)).toSec();
+    diagnostics_pub_.publish(to_ros(a.diagnostics));
+    ++steps_;
+    if (a.used_new_frame) {
+      latency_ms_.push_back(latency_s * 1e3);
+      cycle_ms_.push_back(a.cycle_s * 1e3);
+    }
+  }
+
+  // The configuration one control period along the command (linear between its points): a position stream.
+  std_msgs::Float64MultiArray position_setpoint(const trajectory_msgs::JointTrajectory& traj) const {
+    std_msgs::Float64MultiArray out;
+    const auto& pts = traj.points;
+    std::size_t i = 1;
+    while (i < pts.size() && pts[i].time_from_start.toSec() < control_period_s_) ++i;
+    if (i >= pts.size()) {
+      out.data = pts.back().positions;
+      return out;
+    }
+    const double t0 = pts[i - 1].time_from_start.toSec(), t1 = pts[i].time_from_start.toSec();
+    const double a = t1 > t0 ? std::clamp((control_period_s_ - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
+    out.data.resize(pts[i].positions.size());
+    for (std::size_t j = 0; j < out.data.size(); ++j) {
+      out.data[j] = (1.0 - a) * pts[i - 1].positions[j] + a * pts[i].positions[j];
+    }
+    return out;
+  }
+
+  void write_stats() const {
+    if (stats_file_.empty()) return;
+    std::ofstream out(stats_file_);
+    out << "{\"steps\": " << steps_ << ", \"errors\": " << errors_ << ", \"frames_used\": " << latency_ms_.size()
+        << ", \"latency_ms\": {\"median\": " << percentile(latency_ms_, 0.5)
+        << ", \"p95\": " << percentile(latency_ms_, 0.95) << "}, \"cycle_ms\": {\"median\": "
+        << percentile(cycle_ms_, 0.5) << ", \"p95\": " << percentile(cycle_ms_, 0.95) << "}}\n";
+  }
+
+  AvoidanceNode node_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener listener_;
+  std::string base_frame_;
+  double state_timeout_s_{0.1};
+  double control_period_s_{0.01};
+  bool position_output_{false};
+  bool watchdog_stopped_{false};
+  std::string stats_file_;
+  ros::Publisher command_pub_, diagnostics_pub_;
+  std::vector<ros::Subscriber> subs_;
+  ros::Timer watchdog_;
+  std::map<std::string, std::string> logged_;
+  std::vector<double> latency_ms_, cycle_ms_;
+  long steps_{0};
+  long errors_{0};
+};
+
+}  // namespace
+}  // namespace veer::rosnode
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "veer_node");
+  ros::NodeHandle nh;
+  ros::NodeHandle pn("~");
+  try {
+    veer::rosnode::VeerNode node(nh, pn, veer::rosnode::load_params(pn));
+    ROS_INFO("veer_node: ready");
+    ros::spin();
+  } catch (const veer::InputError& e) {
+    ROS_FATAL("veer_node: %s", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,1 @@
+# ROS tests (label ros): added below.
