@@ -1,6 +1,17 @@
 # The ROS 1 nodes. ROS headers stay in this directory (and in apps/veer/commands/replay_bag.cpp): veer's
 # library never sees them.
 find_library(VEER_ROSLZ4_LIBRARY roslz4)
+# rosbag/bag.h includes pluginlib, whose Debian headers live in per-package include directories.
+set(veer_rosbag_includes "")
+foreach(header IN ITEMS pluginlib/class_loader.hpp class_loader/class_loader.hpp rcpputils/shared_library.hpp
+                        rcutils/types.h ament_index_cpp/get_package_prefix.hpp)
+  string(REGEX REPLACE "/.*" "" package ${header})
+  find_path(VEER_${package}_INCLUDE_DIR ${header} PATH_SUFFIXES ${package} REQUIRED)
+  list(APPEND veer_rosbag_includes ${VEER_${package}_INCLUDE_DIR})
+endforeach()
+add_library(veer_rosbag INTERFACE)
+target_include_directories(veer_rosbag SYSTEM INTERFACE ${veer_rosbag_includes})
+target_link_libraries(veer_rosbag INTERFACE ${VEER_ROSBAG_LIBRARY} ${VEER_ROSLZ4_LIBRARY} PkgConfig::VEER_ROS)
 
 # ROS 1's generated message headers do not compile as C++20 (std::allocator<void>::rebind is gone), veer's need
 # it: the files that include ROS headers are C++17 and see veer only through plain structs (src/plain_messages.hpp).
@@ -15,8 +26,8 @@ target_link_libraries(veer_ros_node_core PUBLIC veer::veer PkgConfig::VEER_ROS)
 veer_target_defaults(veer_ros_node_core)
 
 veer_add_executable(veer_node SOURCES src/veer_node.cpp DEPS veer_ros_node_core)
-veer_add_executable(veer_sim_node SOURCES src/veer_sim_node.cpp
-  DEPS veer_ros_node_core ${VEER_ROSBAG_LIBRARY} ${VEER_ROSLZ4_LIBRARY})
+veer_add_executable(veer_sim_node SOURCES src/veer_sim_node.cpp src/sim_cell.cpp
+  DEPS veer_ros_node_core veer_rosbag)
 install(TARGETS veer_node veer_sim_node RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/veer)
 install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/veer)
 install(DIRECTORY launch DESTINATION ${CMAKE_INSTALL_DATADIR}/veer)
