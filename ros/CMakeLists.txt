@@ -25,6 +25,11 @@ target_include_directories(veer_ros_node_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(veer_ros_node_core PUBLIC veer::veer PkgConfig::VEER_ROS)
 veer_target_defaults(veer_ros_node_core)
 
+# The bag reader of `veer replay-bag` (apps/veer/commands/replay_bag.cpp).
+add_library(veer_ros_bag_reader STATIC src/bag_reader.cpp)
+target_link_libraries(veer_ros_bag_reader PUBLIC veer_ros_node_core veer_rosbag)
+veer_target_defaults(veer_ros_bag_reader)
+
 veer_add_executable(veer_node SOURCES src/veer_node.cpp DEPS veer_ros_node_core)
 veer_add_executable(veer_sim_node SOURCES src/veer_sim_node.cpp src/sim_cell.cpp
   DEPS veer_ros_node_core veer_rosbag)

@@ -6,6 +6,9 @@ find_package(nlohmann_json REQUIRED)
 # The registration list is generated, so adding a command touches no shared file.
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 list(SORT command_sources)
+if(NOT VEER_BUILD_ROS)
+  list(FILTER command_sources EXCLUDE REGEX "/replay_bag\\.cpp$")  # needs the rosbag API
+endif()
 set(declarations "")
 set(calls "")
 foreach(source IN LISTS command_sources)
@@ -20,4 +23,7 @@ veer_add_executable(veer
   DEPS veer::veer CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(veer PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(replay)  # veer_replay_html: self-contained HTML replays, linked into veer
+if(VEER_BUILD_ROS)
+  target_link_libraries(veer PRIVATE veer_ros_bag_reader)  # veer replay-bag
+endif()
 install(TARGETS veer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -168,31 +168,29 @@ struct AvoidanceNode::Impl {
   }
 
   std::string frame_checks(int width, int height, const std::string& what) {
-    if (!camera) return "no CameraInfo received yet for this " + what;
+    if (!camera) return "waiting for a CameraInfo before using the " + what;
     if (camera->width != width || camera->height != height) {
       return what + " is " + std::to_string(width) + "x" + std::to_string(height) + " but its CameraInfo says " +
              std::to_string(camera->width) + "x" + std::to_string(camera->height);
     }
-    if (!have_state) return "no joint state received yet to remove the arm from the " + what;
+    if (!have_state) return "waiting for a joint state before using the " + what;
     return "";
   }
 
-  void finish_frame(const plain::Time& stamp, double seconds, plain::Diagnostics& ack) {
+  void finish_frame(const plain::Time& stamp, double seconds) {
     new_frame = true;
     have_frame = true;
     frame_stamp = stamp;
     frame_cycle_s = seconds;
     faults.erase("camera");
-    ack.header.stamp = stamp;
-    plain::Diagnostics& status = ack;
-    status.name = "veer: frame";
-    status.hardware_id = setup.robot.chain.name();
-    const bool usable = set.status == perception::FrameStatus::kOk || set.status == perception::FrameStatus::kHullFallback;
-    status.level = usable ? 0 : 1;
-    status.message = perception::frame_status_name(set.status);
-    status.values = {value("trigger", "frame"), value("frame_status", perception::frame_status_name(set.status)),
-                     value("obstacles", std::to_string(set.obstacles.size())),
-                     value("pipeline_ms", number(seconds * 1e3))};
+  }
+
+  // The step on a new frame: the command follows the frame at once, with the frame's outcome in the status.
+  StepAnswer frame_step(const plain::Time& stamp) {
+    StepAnswer a = step(stamp, "frame");
+    a.diagnostics.values.emplace_back("frame_status", perception::frame_status_name(set.status));
+    a.diagnostics.values.emplace_back("pipeline_ms", number(frame_cycle_s * 1e3));
+    return a;
   }
 
   plain::JointTrajectory command(const avoidance::Decision& d, const plain::Time& stamp) const {
@@ -237,7 +235,7 @@ struct AvoidanceNode::Impl {
 
   StepAnswer answer(avoidance::Decision d, const plain::Time& stamp, const std::string& trigger, double step_s) {
     StepAnswer a;
-    a.used_new_frame = new_frame && trigger == "joint_states";
+    a.used_new_frame = new_frame && trigger != "watchdog";
     a.frame_stamp = have_frame ? frame_stamp : plain::Time{};
     a.cycle_s = a.used_new_frame ? frame_cycle_s + step_s : step_s;
     a.command = command(d, stamp);
@@ -273,8 +271,34 @@ struct AvoidanceNode::Impl {
                      value("faults", fault_text.empty() ? "none" : fault_text)};
     a.action = avoidance::to_string(d.action);
     a.reason = avoidance::to_string(d.reason);
-    if (trigger == "joint_states") new_frame = false;
+    if (trigger != "watchdog") new_frame = false;
     return a;
+  }
+
+  // One controller step at the newest joint state, answered under `stamp` (a fail-safe stop when an input is
+  // faulty, missing or stale).
+  StepAnswer step(const plain::Time& stamp, const std::string& trigger) {
+    if (!faults.empty() || !path) {
+      const bool camera_fault = faults.count("camera") > 0;
+      return answer(stop_decision(camera_fault ? avoidance::Reason::kUnusableFrame : avoidance::Reason::kInvalidState),
+                    stamp, trigger, 0.0);
+    }
+    if (have_frame && seconds_between(state_stamp, frame_stamp) > setup.camera_timeout_s) {
+      return answer(stop_decision(avoidance::Reason::kStaleData), stamp, trigger, 0.0);
+    }
+    avoidance::ControllerInput in;
+    in.t_s = state_stamp.seconds();
+    in.q = as_span(q);
+    in.qdot = as_span(qdot);
+    in.path = &*path;
+    in.path_s = std::numeric_limits<double>::quiet_NaN();
+    in.obstacles = have_frame ? &set : nullptr;
+    in.new_frame = new_frame;
+    const auto start = Clock::now();
+    avoidance::Decision d = controller.step(in);
+    const double step_s = seconds_since(start);
+    if (d.action == avoidance::Action::kNewPath && d.path) path = *d.path;
+    return answer(std::move(d), stamp, trigger, step_s);
   }
 
   static avoidance::Decision stop_decision(avoidance::Reason reason) {
@@ -351,7 +375,7 @@ std::string AvoidanceNode::on_camera_info(const plain::CameraInfo& msg) {
 }
 
 std::string AvoidanceNode::on_depth_image(const plain::Image& msg, const plain::Transform& pose,
-                                          plain::Diagnostics& ack) {
+                                          StepAnswer& answer) {
   Impl& s = *impl_;
   Eigen::Isometry3d X_WC;
   std::string problem = read_transform(pose, X_WC);
@@ -359,6 +383,7 @@ std::string AvoidanceNode::on_depth_image(const plain::Image& msg, const plain::
   if (problem.empty()) problem = s.frame_checks(s.image.width, s.image.height, "image");
   if (!problem.empty()) {
     s.faults["camera"] = problem;
+    answer = s.step(msg.header.stamp, "frame");
     return problem;
   }
   if (s.setup.learn_static_shapes && !s.learned) {
@@ -368,25 +393,28 @@ std::string AvoidanceNode::on_depth_image(const plain::Image& msg, const plain::
   const std::vector<geometry::PlacedShape> arm = s.arm_shapes();
   const auto start = Clock::now();
   s.pipeline.process(s.image, *s.camera, X_WC, arm, msg.header.stamp.seconds(), s.set);
-  s.finish_frame(msg.header.stamp, seconds_since(start), ack);
+  s.finish_frame(msg.header.stamp, seconds_since(start));
+  answer = s.frame_step(msg.header.stamp);
   return "";
 }
 
 std::string AvoidanceNode::on_point_cloud(const plain::PointCloud2& msg, const plain::Transform& pose,
-                                          plain::Diagnostics& ack) {
+                                          StepAnswer& answer) {
   Impl& s = *impl_;
   Eigen::Isometry3d X_WS;
   std::string problem = read_transform(pose, X_WS);
   if (problem.empty()) problem = read_point_cloud(msg, s.cloud);
-  if (problem.empty() && !s.have_state) problem = "no joint state received yet to remove the arm from the cloud";
+  if (problem.empty() && !s.have_state) problem = "waiting for a joint state before using the cloud";
   if (!problem.empty()) {
     s.faults["camera"] = problem;
+    answer = s.step(msg.header.stamp, "frame");
     return problem;
   }
   const std::vector<geometry::PlacedShape> arm = s.arm_shapes();
   const auto start = Clock::now();
   s.pipeline.process(s.cloud, X_WS, arm, msg.header.stamp.seconds(), s.set);
-  s.finish_frame(msg.header.stamp, seconds_since(start), ack);
+  s.finish_frame(msg.header.stamp, seconds_since(start));
+  answer = s.frame_step(msg.header.stamp);
   return "";
 }
 
@@ -423,30 +451,7 @@ std::string AvoidanceNode::on_joint_state(const plain::JointState& msg, StepAnsw
     s.path.emplace(std::vector<Eigen::VectorXd>{s.q, *s.goal});
     s.goal.reset();
   }
-  if (!s.faults.empty() || !s.path) {
-    const bool camera_fault = s.faults.count("camera") > 0;
-    answer = s.answer(
-        Impl::stop_decision(camera_fault ? avoidance::Reason::kUnusableFrame : avoidance::Reason::kInvalidState),
-        msg.header.stamp, "joint_states", 0.0);
-    return "";
-  }
-  if (s.have_frame && seconds_between(msg.header.stamp, s.frame_stamp) > s.setup.camera_timeout_s) {
-    answer = s.answer(Impl::stop_decision(avoidance::Reason::kStaleData), msg.header.stamp, "joint_states", 0.0);
-    return "";
-  }
-  avoidance::ControllerInput in;
-  in.t_s = msg.header.stamp.seconds();
-  in.q = as_span(s.q);
-  in.qdot = as_span(s.qdot);
-  in.path = &*s.path;
-  in.path_s = std::numeric_limits<double>::quiet_NaN();
-  in.obstacles = s.have_frame ? &s.set : nullptr;
-  in.new_frame = s.new_frame;
-  const auto start = Clock::now();
-  avoidance::Decision d = s.controller.step(in);
-  const double step_s = seconds_since(start);
-  if (d.action == avoidance::Action::kNewPath && d.path) s.path = *d.path;
-  answer = s.answer(std::move(d), msg.header.stamp, "joint_states", step_s);
+  answer = s.step(msg.header.stamp, "joint_states");
   return "";
 }
 

@@ -52,12 +52,14 @@ class AvoidanceNode {
   [[nodiscard]] const std::vector<std::string>& joint_names() const;
 
   /// Each input returns its problem ("" when the message was used); a problem latches a fault that makes every
-  /// step a stop until the same input delivers a usable message again.
+  /// step a stop until the same input delivers a usable message again. A frame that comes before the first
+  /// CameraInfo or joint state is not used either; its problem starts with "waiting for" (not a bad message).
   std::string on_camera_info(const plain::CameraInfo& msg);
-  /// Runs the obstacle pipeline on a depth frame seen from X_WC (base <- optical frame); `ack` says what it found.
-  std::string on_depth_image(const plain::Image& msg, const plain::Transform& X_WC, plain::Diagnostics& ack);
+  /// Runs the obstacle pipeline on a depth frame seen from X_WC (base <- optical frame) and steps the controller on
+  /// it at once with the newest joint state: `answer` (stamped with the frame's stamp) is always filled.
+  std::string on_depth_image(const plain::Image& msg, const plain::Transform& X_WC, StepAnswer& answer);
   /// As on_depth_image for a point cloud in sensor frame S at X_WS.
-  std::string on_point_cloud(const plain::PointCloud2& msg, const plain::Transform& X_WS, plain::Diagnostics& ack);
+  std::string on_point_cloud(const plain::PointCloud2& msg, const plain::Transform& X_WS, StepAnswer& answer);
   /// A new task replaces the old one (a bad one leaves none: stop).
   std::string on_task(const plain::JointTrajectory& msg);
   /// A problem of an input the node cannot read itself (e.g. tf): latched like the others under `input`.

@@ -88,6 +88,7 @@ class LinkPolicy final : public sim::Policy {
         poses_(s.robot.chain) {}
 
   sim::Decision step(const sim::PolicyInput& in) override {
+    if (in.new_frame) render_frame(in);  // before the step's instant: the stamp is the capture time
     if (!started_) {  // the clock starts with the first step, after the loop's set-up
       started_ = true;
       start_ = std::chrono::steady_clock::now();
@@ -96,16 +97,18 @@ class LinkPolicy final : public sim::Policy {
     std::this_thread::sleep_until(start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                std::chrono::duration<double>(in.t_s)));
     const plain::Time stamp = plain::Time::from_seconds(t0_s_ + in.t_s);
-    if (in.new_frame && !publish_frame(in, stamp)) {
-      ++timeouts;
-      return stop(avoidance::Reason::kStaleData);
-    }
     plain::JointState js;
     js.header.stamp = stamp;
     js.name = names_;
     js.position.assign(in.q.begin(), in.q.end());
     js.velocity.assign(in.qdot.begin(), in.qdot.end());
-    const std::optional<SimAnswer> answer = link_.state(js);
+    // The joint state first, so that a frame of this step is processed at this step's configuration; the answer
+    // to the frame then supersedes the answer to the state.
+    std::optional<SimAnswer> answer = link_.state(js);
+    if (answer && in.new_frame) {
+      image_msg_.header.stamp = info_msg_.header.stamp = stamp;
+      answer = link_.frame(image_msg_, info_msg_);
+    }
     if (!answer) {
       ++timeouts;
       return stop(avoidance::Reason::kStaleData);
@@ -117,16 +120,13 @@ class LinkPolicy final : public sim::Policy {
 
  private:
   // Renders the true scene (static shapes, obstacles and the arm at q) as the camera sees it and sends it.
-  bool publish_frame(const sim::PolicyInput& in, const plain::Time& stamp) {
+  void render_frame(const sim::PolicyInput& in) {
     sc_.scene.shapes_at(in.t_s, shapes_);
     robot::forward_kinematics(sc_.robot.chain, in.q, poses_);
     for (const auto& shape : robot::placed_shapes(sc_.robot.collision, poses_)) shapes_.push_back(shape);
     render_.render(shapes_, X_WC_, sim::frame_seed(sc_.seed, frame_index_++), image_);
-    plain::Image msg = to_image_msg(image_);
-    msg.header.stamp = stamp;
-    plain::CameraInfo info = to_camera_info_msg(model_);
-    info.header.stamp = stamp;
-    return link_.frame(msg, info);
+    image_msg_ = to_image_msg(image_);
+    info_msg_ = to_camera_info_msg(model_);
   }
 
   const sim::Scenario& sc_;
@@ -141,6 +141,8 @@ class LinkPolicy final : public sim::Policy {
   double t0_s_{0.0};  // ROS time (the system clock) of t = 0
   std::vector<geometry::PlacedShape> shapes_;
   perception::DepthImage image_;
+  plain::Image image_msg_;
+  plain::CameraInfo info_msg_;
   std::uint64_t frame_index_{0};
 };
 

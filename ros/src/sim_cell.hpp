@@ -31,8 +31,8 @@ struct SimAnswer {
 class CellLink {
  public:
   virtual ~CellLink() = default;
-  /// Publishes a depth frame and its CameraInfo; true once the controller has processed it.
-  virtual bool frame(const plain::Image& image, const plain::CameraInfo& info) = 0;
+  /// Publishes a depth frame and its CameraInfo; the controller's answer to it, or none (timeout).
+  virtual std::optional<SimAnswer> frame(const plain::Image& image, const plain::CameraInfo& info) = 0;
   /// Publishes the arm's joint state; the controller's answer to it, or none (timeout).
   virtual std::optional<SimAnswer> state(const plain::JointState& state) = 0;
 };

@@ -53,7 +53,7 @@ class VeerNode {
   VeerNode(ros::NodeHandle& nh, ros::NodeHandle& pn, const NodeParams& params)
       : node_(params), listener_(tf_buffer_) {
     base_frame_ = pn.param<std::string>("base_frame", "base");
-    state_timeout_s_ = pn.param("state_timeout", 0.1);
+    state_timeout_s_ = pn.param("state_timeout", 0.2);
     stats_file_ = pn.param<std::string>("stats_file", "");
     const std::string output = pn.param<std::string>("output", "trajectory");
     if (output != "trajectory" && output != "position") {
@@ -84,9 +84,13 @@ class VeerNode {
       logged_.erase(topic);
       return;
     }
-    ++errors_;
     if (logged_[topic] == problem) return;
     logged_[topic] = problem;
+    if (problem.rfind("waiting for", 0) == 0) {  // start-up order of the topics, not a bad message
+      ROS_WARN("%s: %s", topic.c_str(), problem.c_str());
+      return;
+    }
+    ++errors_;
     ROS_ERROR("%s: %s; stopping the arm", topic.c_str(), problem.c_str());
   }
 
@@ -111,10 +115,10 @@ class VeerNode {
       node_.input_fault("camera", "no camera pose from tf");
       return;
     }
-    plain::Diagnostics ack;
-    const std::string problem = node_.on_depth_image(from_ros(*msg), *X_WC, ack);
+    StepAnswer answer;
+    const std::string problem = node_.on_depth_image(from_ros(*msg), *X_WC, answer);
     report(subs_[0].getTopic(), problem);
-    if (problem.empty()) diagnostics_pub_.publish(to_ros(ack));
+    publish(answer);
   }
 
   void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
@@ -123,10 +127,10 @@ class VeerNode {
       node_.input_fault("camera", "no sensor pose from tf");
       return;
     }
-    plain::Diagnostics ack;
-    const std::string problem = node_.on_point_cloud(from_ros(*msg), *X_WS, ack);
+    StepAnswer answer;
+    const std::string problem = node_.on_point_cloud(from_ros(*msg), *X_WS, answer);
     report(subs_[2].getTopic(), problem);
-    if (problem.empty()) diagnostics_pub_.publish(to_ros(ack));
+    publish(answer);
   }
 
   void on_task(const trajectory_msgs::JointTrajectory::ConstPtr& msg) {

@@ -71,7 +71,9 @@ class RosLink final : public CellLink {
         js.name = info_.joint_names;
         js.position = info_.start;
         js.velocity.assign(info_.start.size(), 0.0);
-        if (wait_answer(js, 0.2)) return true;
+        // Answered with the task in hand (before it, every answer is a stop for want of a task).
+        const auto a = wait_answer(js, 0.2);
+        if (a && a->diagnostics.value("reason") != "invalid_state") return true;
       } else {
         ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
       }
@@ -79,7 +81,7 @@ class RosLink final : public CellLink {
     return false;
   }
 
-  bool frame(const plain::Image& image, const plain::CameraInfo& info) override {
+  std::optional<SimAnswer> frame(const plain::Image& image, const plain::CameraInfo& info) override {
     sensor_msgs::CameraInfo info_msg = to_ros(info);
     info_msg.header.frame_id = camera_frame_;
     sensor_msgs::Image image_msg = to_ros(image);
@@ -88,13 +90,7 @@ class RosLink final : public CellLink {
     image_pub_.publish(image_msg);
     record(topics_.empty() ? "" : topics_[1], info_msg, info_msg.header.stamp);
     record(topics_.empty() ? "" : topics_[0], image_msg, image_msg.header.stamp);
-    const ros::Time stamp = image_msg.header.stamp;
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s_);
-    while (ros::ok() && ros::WallTime::now() < deadline) {
-      if (frame_acks_.erase(stamp) > 0) return true;
-      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.001));
-    }
-    return false;
+    return wait(image_msg.header.stamp, frame_answers_, timeout_s_);
   }
 
   std::optional<SimAnswer> state(const plain::JointState& js) override { return wait_answer(js, timeout_s_); }
@@ -104,14 +100,20 @@ class RosLink final : public CellLink {
     const sensor_msgs::JointState msg = to_ros(js);
     state_pub_.publish(msg);
     record(topics_.empty() ? "" : topics_[2], msg, msg.header.stamp);
+    return wait(msg.header.stamp, answers_, timeout_s);
+  }
+
+  // The answer (status and command) under `stamp` in `answers`.
+  std::optional<SimAnswer> wait(const ros::Time& stamp, std::map<ros::Time, diagnostic_msgs::DiagnosticArray>& answers,
+                                double timeout_s) {
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
     while (ros::ok() && ros::WallTime::now() < deadline) {
-      const auto d = answers_.find(msg.header.stamp);
-      const auto c = commands_.find(msg.header.stamp);
-      if (d != answers_.end() && c != commands_.end()) {
+      const auto d = answers.find(stamp);
+      const auto c = commands_.find(stamp);
+      if (d != answers.end() && c != commands_.end()) {
         SimAnswer a{from_ros(c->second), from_ros(d->second)};
-        answers_.clear();
-        commands_.clear();
+        answers.erase(d);
+        commands_.erase(c);
         return a;
       }
       ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.001));
@@ -129,7 +131,7 @@ class RosLink final : public CellLink {
     const plain::Diagnostics d = from_ros(*msg);
     const std::string trigger = d.value("trigger");
     if (trigger == "frame") {
-      frame_acks_[msg->header.stamp] = true;
+      frame_answers_[msg->header.stamp] = *msg;
     } else if (trigger == "joint_states") {
       answers_[msg->header.stamp] = *msg;
     }
@@ -155,7 +157,7 @@ class RosLink final : public CellLink {
   geometry_msgs::TransformStamped camera_tf_;
   std::map<ros::Time, trajectory_msgs::JointTrajectory> commands_;
   std::map<ros::Time, diagnostic_msgs::DiagnosticArray> answers_;
-  std::map<ros::Time, bool> frame_acks_;
+  std::map<ros::Time, diagnostic_msgs::DiagnosticArray> frame_answers_;
   std::optional<rosbag::Bag> bag_;
   std::vector<std::string> topics_;
   ros::Time last_bag_time_;

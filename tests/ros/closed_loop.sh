@@ -9,7 +9,8 @@ bin=$1 veer=$2 out=$3
 source "$(dirname "$0")/roscore.sh" "$out"
 rm -f "$out/report.json" "$out/node_stats.json" "$out/loop.bag"
 
-start veer_node "$bin/veer_node" _scenario:=builtin _stats_file:="$out/node_stats.json"
+config="$(dirname "$0")/reproducible_controller.yaml"
+start veer_node "$bin/veer_node" _scenario:=builtin _controller_config:="$config" _stats_file:="$out/node_stats.json"
 node_pid=$last_pid
 sim_status=0
 timeout 60 "$bin/veer_sim_node" _width:=128 _height:=106 _report:="$out/report.json" _bag:="$out/loop.bag" \
@@ -41,6 +42,6 @@ for f in failures: print("FAIL:", f)
 sys.exit(1 if failures else 0)
 PY
 [[ $sim_status -eq 0 ]] || { echo "FAIL: veer_sim_node exit $sim_status"; exit 1; }
-if [[ -x "$veer" ]] && "$veer" replay-bag --help >/dev/null 2>&1; then
-  "$veer" replay-bag "$out/loop.bag" --report "$out/replay.json"
+if [[ -n "$veer" ]]; then
+  "$veer" replay-bag "$out/loop.bag" --controller-config "$config" --report "$out/replay.json" || { echo "FAIL: the replay of the bag differs"; exit 1; }
 fi
