@@ -1,5 +1,26 @@
 # The ROS 1 nodes. ROS headers stay in this directory (and in apps/veer/commands/replay_bag.cpp): veer's
-# library never sees them.
+# library never sees them. Part of veer's build (VEER_BUILD_ROS), or on its own against an installed veer
+# (`cmake -S ros -B build/ros -DCMAKE_PREFIX_PATH=PREFIX`, as scripts/test does): the nodes use only veer's
+# public API.
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  cmake_minimum_required(VERSION 3.25)
+  project(veer_ros LANGUAGES CXX)
+  find_package(veer 0.1 REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(VEER_ROS REQUIRED IMPORTED_TARGET roscpp tf2_ros)
+  find_library(VEER_ROSBAG_LIBRARY rosbag_storage REQUIRED)
+  include(GNUInstallDirs)
+  function(veer_target_defaults target)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  endfunction()
+  function(veer_add_executable name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+    veer_target_defaults(${name})
+  endfunction()
+  set(VEER_BUILD_TESTS OFF)
+endif()
 find_library(VEER_ROSLZ4_LIBRARY roslz4)
 # rosbag/bag.h includes pluginlib, whose Debian headers live in per-package include directories.
 set(veer_rosbag_includes "")
@@ -35,7 +56,7 @@ veer_add_executable(veer_sim_node SOURCES src/veer_sim_node.cpp src/sim_cell.cpp
   DEPS veer_ros_node_core veer_rosbag)
 install(TARGETS veer_node veer_sim_node RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/veer)
 install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/veer)
-install(DIRECTORY launch DESTINATION ${CMAKE_INSTALL_DATADIR}/veer)
+install(DIRECTORY launch DESTINATION ${CMAKE_INSTALL_DATADIR}/veer)  # demo.launch, demo.rviz
 
 if(VEER_BUILD_TESTS)
   add_subdirectory(${PROJECT_SOURCE_DIR}/tests/ros ${PROJECT_BINARY_DIR}/tests/ros)

@@ -151,6 +151,7 @@ struct AvoidanceNode::Impl {
         pipeline(setup.perception),
         controller(setup.robot, setup.static_scene, setup.controller),
         poses(setup.robot.chain),
+        marker_poses(setup.robot.chain),
         names(setup.robot.chain.dof_names()) {
     pipeline.add_static_shapes(setup.static_scene);
     if (setup.max_acceleration.size() != setup.robot.chain.dof()) {
@@ -269,6 +270,7 @@ struct AvoidanceNode::Impl {
                      value("cycle_ms", number(a.cycle_s * 1e3)),
                      value("obstacles", have_frame ? std::to_string(set.obstacles.size()) : "0"),
                      value("faults", fault_text.empty() ? "none" : fault_text)};
+    if (markers_on) a.markers = markers_of(d);
     a.action = avoidance::to_string(d.action);
     a.reason = avoidance::to_string(d.reason);
     if (trigger != "watchdog") new_frame = false;
@@ -301,6 +303,35 @@ struct AvoidanceNode::Impl {
     return answer(std::move(d), stamp, trigger, step_s);
   }
 
+  // The tip's position (base frame) at configuration q, appended to `out`.
+  void tip_at(const Eigen::VectorXd& config, std::vector<double>& out) {
+    robot::forward_kinematics(setup.robot.chain, as_span(config), marker_poses);
+    const Eigen::Vector3d p = marker_poses.X_WL.back().translation();
+    out.insert(out.end(), {p.x(), p.y(), p.z()});
+  }
+
+  StepMarkers markers_of(const avoidance::Decision& d) {
+    StepMarkers m;
+    if (have_frame) {
+      for (const auto& obstacle : set.obstacles) {
+        const auto v = obstacle.hull_W.vertices();
+        for (const auto& tri : obstacle.hull_W.triangles()) {
+          for (int i : tri) m.hull_triangles.insert(m.hull_triangles.end(), {v[i].x(), v[i].y(), v[i].z()});
+        }
+      }
+    }
+    if (d.closest) {
+      const Eigen::Vector3d& a = d.closest->p_arm_W;
+      const Eigen::Vector3d& b = d.closest->p_obstacle_W;
+      m.closest_pair = {a.x(), a.y(), a.z(), b.x(), b.y(), b.z()};
+    }
+    if (path) {
+      for (const auto& w : path->waypoints()) tip_at(w, m.tip_path);
+    }
+    if (d.replan) tip_at(d.replan->local_goal, m.local_goal);
+    return m;
+  }
+
   static avoidance::Decision stop_decision(avoidance::Reason reason) {
     avoidance::Decision d;
     d.action = avoidance::Action::kStop;
@@ -313,6 +344,8 @@ struct AvoidanceNode::Impl {
   perception::ObstaclePipeline pipeline;
   avoidance::Controller controller;
   robot::LinkPoses poses;
+  robot::LinkPoses marker_poses;
+  bool markers_on{false};
   std::vector<std::string> names;
   planning::JointMotionLimits limits;
   bool learned{false};
@@ -349,6 +382,8 @@ AvoidanceNode::~AvoidanceNode() = default;
 const std::vector<std::string>& AvoidanceNode::joint_names() const { return impl_->names; }
 
 plain::Time AvoidanceNode::last_state_stamp() const { return impl_->state_stamp; }
+
+void AvoidanceNode::set_markers(bool on) { impl_->markers_on = on; }
 
 void AvoidanceNode::input_fault(const std::string& input, const std::string& problem) {
   impl_->faults[input] = problem;

@@ -28,6 +28,14 @@ struct NodeParams {
   std::optional<double> camera_timeout_s;  ///< no frame for this long before a joint state's stamp: stop
 };
 
+/// What RViz shows of a step (base frame, metres; flat x, y, z triples), filled when markers are on.
+struct StepMarkers {
+  std::vector<double> hull_triangles;  ///< the perceived obstacle hulls, three vertices per triangle
+  std::vector<double> closest_pair;    ///< arm point, obstacle point (empty: no obstacle)
+  std::vector<double> tip_path;        ///< the tip along the path being followed, one point per waypoint
+  std::vector<double> local_goal;      ///< the tip at the local goal of a re-plan (empty: none)
+};
+
 /// What the node publishes for one controller step.
 struct StepAnswer {
   std::string action;             ///< "follow", "replan", "slow", "stop"
@@ -37,6 +45,7 @@ struct StepAnswer {
   bool used_new_frame{false};     ///< the step saw a frame no earlier step had seen
   plain::Time frame_stamp;        ///< stamp of the newest frame (zero when none)
   double cycle_s{0.0};  ///< wall time of the pipeline on that frame plus this step, when used_new_frame
+  StepMarkers markers;  ///< see set_markers
 };
 
 /// The avoidance node's state: the robot, the newest frame's obstacles, the task and the controller.
@@ -70,6 +79,9 @@ class AvoidanceNode {
   std::string on_joint_state(const plain::JointState& msg, StepAnswer& answer);
   /// A fail-safe stop at `stamp` (the watchdog: no joint states), holding the last known configuration.
   [[nodiscard]] StepAnswer stop(const plain::Time& stamp, const std::string& why);
+
+  /// Fill StepAnswer::markers from now on (costs forward kinematics per waypoint and a copy of the hulls).
+  void set_markers(bool on);
 
   /// Stamp of the newest joint state used (zero before the first).
   [[nodiscard]] plain::Time last_state_stamp() const;

@@ -3,6 +3,7 @@
 // fail-safe rules: docs/ros.md.
 #include <ros/ros.h>
 #include <std_msgs/Float64MultiArray.h>
+#include <visualization_msgs/MarkerArray.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -64,6 +65,7 @@ class VeerNode {
     command_pub_ = position_output_ ? nh.advertise<std_msgs::Float64MultiArray>("command", 10)
                                     : nh.advertise<trajectory_msgs::JointTrajectory>("command", 10);
     diagnostics_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("diagnostics", 50);
+    markers_pub_ = pn.advertise<visualization_msgs::MarkerArray>("markers", 2);
     const auto hints = ros::TransportHints().tcpNoDelay();
     subs_.push_back(nh.subscribe("depth/image", 2, &VeerNode::on_image, this, hints));
     subs_.push_back(nh.subscribe("depth/camera_info", 2, &VeerNode::on_camera_info, this, hints));
@@ -116,9 +118,11 @@ class VeerNode {
       return;
     }
     StepAnswer answer;
+    node_.set_markers(markers_pub_.getNumSubscribers() > 0);
     const std::string problem = node_.on_depth_image(from_ros(*msg), *X_WC, answer);
     report(subs_[0].getTopic(), problem);
     publish(answer);
+    publish_markers(answer);
   }
 
   void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
@@ -128,9 +132,46 @@ class VeerNode {
       return;
     }
     StepAnswer answer;
+    node_.set_markers(markers_pub_.getNumSubscribers() > 0);
     const std::string problem = node_.on_point_cloud(from_ros(*msg), *X_WS, answer);
     report(subs_[2].getTopic(), problem);
     publish(answer);
+    publish_markers(answer);
+  }
+
+  // The frame's hulls, closest pair, the tip's path and the local goal, for RViz (frame steps only).
+  void publish_markers(const StepAnswer& a) {
+    node_.set_markers(false);
+    if (markers_pub_.getNumSubscribers() == 0) return;
+    visualization_msgs::MarkerArray out;
+    const auto marker = [&](const char* ns, int type, const std::vector<double>& xyz, float r, float g, float b) {
+      visualization_msgs::Marker m;
+      m.header.frame_id = base_frame_;
+      m.header.stamp = to_ros(a.frame_stamp);
+      m.ns = ns;
+      m.type = type;
+      m.action = xyz.empty() ? visualization_msgs::Marker::DELETE : visualization_msgs::Marker::ADD;
+      m.pose.orientation.w = 1.0;
+      m.scale.x = m.scale.y = m.scale.z = type == visualization_msgs::Marker::SPHERE_LIST ? 0.04 : 0.01;
+      if (type == visualization_msgs::Marker::TRIANGLE_LIST) m.scale.x = m.scale.y = m.scale.z = 1.0;
+      m.color.r = r;
+      m.color.g = g;
+      m.color.b = b;
+      m.color.a = type == visualization_msgs::Marker::TRIANGLE_LIST ? 0.5f : 1.0f;
+      for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) {
+        geometry_msgs::Point p;
+        p.x = xyz[i];
+        p.y = xyz[i + 1];
+        p.z = xyz[i + 2];
+        m.points.push_back(p);
+      }
+      out.markers.push_back(m);
+    };
+    marker("hulls", visualization_msgs::Marker::TRIANGLE_LIST, a.markers.hull_triangles, 1.0f, 0.4f, 0.1f);
+    marker("closest_pair", visualization_msgs::Marker::LINE_LIST, a.markers.closest_pair, 1.0f, 0.0f, 0.0f);
+    marker("tip_path", visualization_msgs::Marker::LINE_STRIP, a.markers.tip_path, 0.1f, 0.8f, 0.1f);
+    marker("local_goal", visualization_msgs::Marker::SPHERE_LIST, a.markers.local_goal, 0.1f, 0.3f, 1.0f);
+    markers_pub_.publish(out);
   }
 
   void on_task(const trajectory_msgs::JointTrajectory::ConstPtr& msg) {
@@ -209,7 +250,7 @@ class VeerNode {
   bool position_output_{false};
   bool watchdog_stopped_{false};
   std::string stats_file_;
-  ros::Publisher command_pub_, diagnostics_pub_;
+  ros::Publisher command_pub_, diagnostics_pub_, markers_pub_;
   std::vector<ros::Subscriber> subs_;
   ros::Timer watchdog_;
   std::map<std::string, std::string> logged_;
