@@ -40,6 +40,23 @@ set(VEER_ROS_CXX17_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/ros_convert.cpp ${CMA
     ${CMAKE_CURRENT_SOURCE_DIR}/src/veer_sim_node.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/bag_reader.cpp)
 set_source_files_properties(${VEER_ROS_CXX17_SOURCES} PROPERTIES COMPILE_OPTIONS "-std=c++17")
 
+# baxter_core_msgs/JointCommand from its field list (msg/JointCommand.msg) with gencpp, which needs Debian's Python
+# (python3-genmsg, python3-gencpp), not another python3 earlier on PATH.
+find_program(VEER_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+find_file(VEER_GENCPP gen_cpp.py PATHS /usr/lib/gencpp REQUIRED)
+find_path(VEER_GENCPP_TEMPLATES msg.h.template PATHS /usr/share/gencpp REQUIRED)
+set(veer_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_command(
+  OUTPUT ${veer_generated}/baxter_core_msgs/JointCommand.h
+  COMMAND ${VEER_DEBIAN_PYTHON} ${VEER_GENCPP} ${CMAKE_CURRENT_SOURCE_DIR}/msg/JointCommand.msg -p baxter_core_msgs
+          -o ${veer_generated}/baxter_core_msgs -e ${VEER_GENCPP_TEMPLATES}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/msg/JointCommand.msg
+  COMMENT "gencpp: baxter_core_msgs/JointCommand")
+add_custom_target(veer_baxter_msgs DEPENDS ${veer_generated}/baxter_core_msgs/JointCommand.h)
+add_library(veer_baxter_msgs_headers INTERFACE)
+target_include_directories(veer_baxter_msgs_headers SYSTEM INTERFACE ${veer_generated})
+add_dependencies(veer_baxter_msgs_headers veer_baxter_msgs)
+
 # The node's logic and the message conversions, shared by veer_node and `veer replay-bag`.
 add_library(veer_ros_node_core STATIC src/messages.cpp src/avoidance_node.cpp src/ros_convert.cpp)
 target_include_directories(veer_ros_node_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -51,7 +68,7 @@ add_library(veer_ros_bag_reader STATIC src/bag_reader.cpp)
 target_link_libraries(veer_ros_bag_reader PUBLIC veer_ros_node_core veer_rosbag)
 veer_target_defaults(veer_ros_bag_reader)
 
-veer_add_executable(veer_node SOURCES src/veer_node.cpp DEPS veer_ros_node_core)
+veer_add_executable(veer_node SOURCES src/veer_node.cpp DEPS veer_ros_node_core veer_baxter_msgs_headers)
 veer_add_executable(veer_sim_node SOURCES src/veer_sim_node.cpp src/sim_cell.cpp
   DEPS veer_ros_node_core veer_rosbag)
 install(TARGETS veer_node veer_sim_node RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/veer)

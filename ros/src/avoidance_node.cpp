@@ -2,28 +2,28 @@
 #include "avoidance_node.hpp"
 
 #include <chrono>
-#include <fstream>
-#include <sstream>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <span>
+#include <sstream>
 
 #include "messages.hpp"
 #include "veer/avoidance/controller.hpp"
 #include "veer/error.hpp"
+#include "veer/io/builtin_robot.hpp"
+#include "veer/io/controller_config_file.hpp"
+#include "veer/io/scenario_file.hpp"
 #include "veer/perception/obstacle_pipeline.hpp"
 #include "veer/planning/joint_path.hpp"
 #include "veer/planning/time_parameterization.hpp"
 #include "veer/robot/collision_model.hpp"
 #include "veer/robot/forward_kinematics.hpp"
-#include "veer/sim/avoidance_policy.hpp"
-#include "veer/sim/empty_cell.hpp"
-#include "veer/io/builtin_robot.hpp"
-#include "veer/io/controller_config_file.hpp"
-#include "veer/io/scenario_file.hpp"
 #include "veer/robot/urdf.hpp"
+#include "veer/sim/avoidance_policy.hpp"
 #include "veer/sim/default_scenario.hpp"
+#include "veer/sim/empty_cell.hpp"
 #include "veer/sim/prepare_scenario.hpp"
 
 namespace veer::rosnode {
@@ -47,11 +47,7 @@ double seconds_between(const plain::Time& later, const plain::Time& earlier) {
          1e-9 * (static_cast<double>(later.nsec) - static_cast<double>(earlier.nsec));
 }
 
-
-
-std::span<const double> as_span(const Eigen::VectorXd& v) {
-  return {v.data(), static_cast<std::size_t>(v.size())};
-}
+std::span<const double> as_span(const Eigen::VectorXd& v) { return {v.data(), static_cast<std::size_t>(v.size())}; }
 
 // Time (s) at which the parameterisation reaches arc length s: bisection on the monotone s(t).
 double time_at_arc_length(const planning::TimeParameterization& tp, double s) {
@@ -119,7 +115,8 @@ NodeSetup load_setup(const NodeParams& p) {
     } else {
       const std::string name = p.robot.empty() ? "baxter_left" : p.robot;
       auto model = io::builtin_robot(name);
-      if (!model) throw InputError("~robot: unknown built-in robot '" + name + "' (known: " + io::builtin_robot_names() + ")");
+      if (!model)
+        throw InputError("~robot: unknown built-in robot '" + name + "' (known: " + io::builtin_robot_names() + ")");
       setup.emplace(std::move(*model));
     }
     if (!p.crop_min.empty() || !p.crop_max.empty()) {
@@ -134,7 +131,8 @@ NodeSetup load_setup(const NodeParams& p) {
     }
   }
   if (!p.controller_config.empty()) {
-    setup->controller = io::parse_controller_config(read_text(p.controller_config), p.controller_config, setup->controller);
+    setup->controller =
+        io::parse_controller_config(read_text(p.controller_config), p.controller_config, setup->controller);
   }
   if (p.speed_scale) setup->speed_scale = *p.speed_scale;
   if (p.camera_timeout_s) setup->camera_timeout_s = *p.camera_timeout_s;
@@ -370,11 +368,13 @@ struct AvoidanceNode::Impl {
 AvoidanceNode::AvoidanceNode(const NodeParams& params) : impl_(std::make_unique<Impl>(load_setup(params))) {
   if (params.goal.empty()) return;
   const robot::KinematicChain& chain = impl_->setup.robot.chain;
-  const Eigen::VectorXd goal = Eigen::Map<const Eigen::VectorXd>(params.goal.data(), static_cast<Eigen::Index>(params.goal.size()));
+  const Eigen::VectorXd goal =
+      Eigen::Map<const Eigen::VectorXd>(params.goal.data(), static_cast<Eigen::Index>(params.goal.size()));
   if (goal.size() != chain.dof()) {
     throw InputError("~goal: " + std::to_string(goal.size()) + " values instead of " + std::to_string(chain.dof()));
   }
-  if (!goal.allFinite() || !chain.within_limits(as_span(goal))) throw InputError("~goal: not finite or outside the joint limits");
+  if (!goal.allFinite() || !chain.within_limits(as_span(goal)))
+    throw InputError("~goal: not finite or outside the joint limits");
   impl_->goal = goal;  // the task becomes the straight line from the first joint state to it
 }
 AvoidanceNode::~AvoidanceNode() = default;
@@ -409,8 +409,7 @@ std::string AvoidanceNode::on_camera_info(const plain::CameraInfo& msg) {
   return "";
 }
 
-std::string AvoidanceNode::on_depth_image(const plain::Image& msg, const plain::Transform& pose,
-                                          StepAnswer& answer) {
+std::string AvoidanceNode::on_depth_image(const plain::Image& msg, const plain::Transform& pose, StepAnswer& answer) {
   Impl& s = *impl_;
   Eigen::Isometry3d X_WC;
   std::string problem = read_transform(pose, X_WC);

@@ -15,16 +15,16 @@ namespace veer::rosnode {
 /// The node's parameters (docs/ros.md). A scenario gives the robot, static shapes, perception and controller
 /// settings of a simulated cell; otherwise the robot is a built-in one or a URDF chain.
 struct NodeParams {
-  std::string scenario;        ///< scenario file, "builtin" for the default demo, "" for none
-  std::string robot;           ///< built-in robot name (when no scenario and no URDF), default baxter_left
-  std::string urdf_text;       ///< robot_description, with base_link and tip_link
-  std::string base_link;       ///< chain base (the world frame)
-  std::string tip_link;        ///< chain tip
-  std::string controller_config;  ///< file with a `controller:` block's fields, read over the defaults; "" for none
-  std::vector<double> crop_min;   ///< workspace crop box corner (3 values, base frame), empty for the default
-  std::vector<double> crop_max;   ///< ...
-  std::vector<double> goal;       ///< goal configuration (chain order), empty when the task comes on a topic
-  std::optional<double> speed_scale;       ///< fraction of the velocity limits for the command's timing
+  std::string scenario;               ///< scenario file, "builtin" for the default demo, "" for none
+  std::string robot;                  ///< built-in robot name (when no scenario and no URDF), default baxter_left
+  std::string urdf_text;              ///< robot_description, with base_link and tip_link
+  std::string base_link;              ///< chain base (the world frame)
+  std::string tip_link;               ///< chain tip
+  std::string controller_config;      ///< file with a `controller:` block's fields, read over the defaults; "" for none
+  std::vector<double> crop_min;       ///< workspace crop box corner (3 values, base frame), empty for the default
+  std::vector<double> crop_max;       ///< ...
+  std::vector<double> goal;           ///< goal configuration (chain order), empty when the task comes on a topic
+  std::optional<double> speed_scale;  ///< fraction of the velocity limits for the command's timing
   std::optional<double> camera_timeout_s;  ///< no frame for this long before a joint state's stamp: stop
 };
 
@@ -38,14 +38,14 @@ struct StepMarkers {
 
 /// What the node publishes for one controller step.
 struct StepAnswer {
-  std::string action;             ///< "follow", "replan", "slow", "stop"
-  std::string reason;             ///< e.g. "clear", "stale_data"
+  std::string action;              ///< "follow", "replan", "slow", "stop"
+  std::string reason;              ///< e.g. "clear", "stale_data"
   plain::JointTrajectory command;  ///< for a joint_trajectory_controller
   plain::Diagnostics diagnostics;  ///< decision, clearance, cycle time, frame age
-  bool used_new_frame{false};     ///< the step saw a frame no earlier step had seen
-  plain::Time frame_stamp;        ///< stamp of the newest frame (zero when none)
-  double cycle_s{0.0};  ///< wall time of the pipeline on that frame plus this step, when used_new_frame
-  StepMarkers markers;  ///< see set_markers
+  bool used_new_frame{false};      ///< the step saw a frame no earlier step had seen
+  plain::Time frame_stamp;         ///< stamp of the newest frame (zero when none)
+  double cycle_s{0.0};             ///< wall time of the pipeline on that frame plus this step, when used_new_frame
+  StepMarkers markers;             ///< see set_markers
 };
 
 /// The avoidance node's state: the robot, the newest frame's obstacles, the task and the controller.

@@ -1,11 +1,11 @@
 // ROS messages to veer's plain types and back (see messages.hpp).
 #include "messages.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <sstream>
-#include <algorithm>
 
 namespace veer::rosnode {
 namespace {
@@ -122,8 +122,8 @@ std::string read_point_cloud(const plain::PointCloud2& msg, perception::PointClo
   return "";
 }
 
-std::string read_joint_state(const plain::JointState& msg, const robot::KinematicChain& chain,
-                             Eigen::VectorXd& q, Eigen::VectorXd& qdot) {
+std::string read_joint_state(const plain::JointState& msg, const robot::KinematicChain& chain, Eigen::VectorXd& q,
+                             Eigen::VectorXd& qdot) {
   if (msg.position.size() != msg.name.size()) {
     return "position has " + size_text(msg.position.size(), msg.name.size()) + " values (one per name)";
   }
@@ -170,8 +170,7 @@ std::string read_task(const plain::JointTrajectory& msg, const robot::KinematicC
   for (std::size_t p = 0; p < msg.points.size(); ++p) {
     const auto& pos = msg.points[p].positions;
     if (pos.size() != msg.joint_names.size()) {
-      return "points[" + std::to_string(p) + "] has " + size_text(pos.size(), msg.joint_names.size()) +
-             " positions";
+      return "points[" + std::to_string(p) + "] has " + size_text(pos.size(), msg.joint_names.size()) + " positions";
     }
     Eigen::VectorXd q(dof);
     for (int d = 0; d < dof; ++d) q[d] = pos[static_cast<std::size_t>(column[static_cast<std::size_t>(d)])];

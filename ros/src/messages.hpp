@@ -5,9 +5,9 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include "plain_messages.hpp"
 #include <string>
 #include <vector>
+#include "plain_messages.hpp"
 
 #include "veer/perception/camera_model.hpp"
 #include "veer/perception/depth_image.hpp"

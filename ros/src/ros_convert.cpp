@@ -70,7 +70,8 @@ plain::Diagnostics from_ros(const diagnostic_msgs::DiagnosticArray& m) {
 }
 
 plain::Transform from_ros(const geometry_msgs::Transform& m) {
-  return {{m.translation.x, m.translation.y, m.translation.z}, {m.rotation.x, m.rotation.y, m.rotation.z, m.rotation.w}};
+  return {{m.translation.x, m.translation.y, m.translation.z},
+          {m.rotation.x, m.rotation.y, m.rotation.z, m.rotation.w}};
 }
 
 sensor_msgs::Image to_ros(const plain::Image& m) {

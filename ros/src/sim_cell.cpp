@@ -68,7 +68,8 @@ sim::Decision decode(const SimAnswer& a, const std::vector<std::string>& names) 
     std::vector<Eigen::VectorXd> waypoints;
     for (const auto& p : a.command.points) {
       if (p.positions.size() != names.size()) return stop(avoidance::Reason::kInvalidState);
-      waypoints.push_back(Eigen::Map<const Eigen::VectorXd>(p.positions.data(), static_cast<Eigen::Index>(names.size())));
+      waypoints.push_back(
+          Eigen::Map<const Eigen::VectorXd>(p.positions.data(), static_cast<Eigen::Index>(names.size())));
     }
     d.path.emplace(std::move(waypoints));
   }
@@ -89,25 +90,32 @@ class LinkPolicy final : public sim::Policy {
 
   sim::Decision step(const sim::PolicyInput& in) override {
     if (in.new_frame) render_frame(in);  // before the step's instant: the stamp is the capture time
-    if (!started_) {  // the clock starts with the first step, after the loop's set-up
+    if (!started_) {                     // the clock starts with the first step, after the loop's set-up
       started_ = true;
       start_ = std::chrono::steady_clock::now();
       t0_s_ = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() - in.t_s;
     }
-    std::this_thread::sleep_until(start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                               std::chrono::duration<double>(in.t_s)));
+    // Sleep, then spin the last 0.3 ms: a frame's stamp is its step's instant, so waking late would count as
+    // latency of the controller.
+    const auto due =
+        start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(in.t_s));
+    std::this_thread::sleep_until(due - std::chrono::microseconds(300));
+    while (std::chrono::steady_clock::now() < due) {
+    }
     const plain::Time stamp = plain::Time::from_seconds(t0_s_ + in.t_s);
     plain::JointState js;
     js.header.stamp = stamp;
     js.name = names_;
     js.position.assign(in.q.begin(), in.q.end());
     js.velocity.assign(in.qdot.begin(), in.qdot.end());
-    // The joint state first, so that a frame of this step is processed at this step's configuration; the answer
-    // to the frame then supersedes the answer to the state.
-    std::optional<SimAnswer> answer = link_.state(js);
-    if (answer && in.new_frame) {
+    // The joint state and, at a camera step, the frame of the same instant: veer_node steps on the state, then on
+    // the frame at that state; the answer to the frame supersedes the answer to the state.
+    std::optional<SimAnswer> answer;
+    if (in.new_frame) {
       image_msg_.header.stamp = info_msg_.header.stamp = stamp;
-      answer = link_.frame(image_msg_, info_msg_);
+      answer = link_.state_and_frame(js, image_msg_, info_msg_);
+    } else {
+      answer = link_.state(js);
     }
     if (!answer) {
       ++timeouts;
@@ -154,6 +162,7 @@ struct SimulatedCell::Impl {
     const Eigen::VectorXd& q0 = scenario.waypoints.front();
     info.start.assign(q0.data(), q0.data() + q0.size());
     info.camera_pose = to_transform_msg(camera.pose());
+    info.camera_info = to_camera_info_msg(camera.model());
     info.task.joint_names = info.joint_names;
     for (const auto& w : scenario.waypoints) info.task.points.push_back({{w.data(), w.data() + w.size()}, {}, 0.0});
     info.duration_s = scenario.duration_s;

@@ -15,9 +15,9 @@ namespace veer::rosnode {
 
 /// The simulator's settings (docs/ros.md).
 struct SimParams {
-  std::string scenario;  ///< scenario file; "" for the built-in demo
-  int width{0};          ///< > 0: camera resolution instead of the scenario's (same field of view)
-  int height{0};         ///< ...
+  std::string scenario;    ///< scenario file; "" for the built-in demo
+  int width{0};            ///< > 0: camera resolution instead of the scenario's (same field of view)
+  int height{0};           ///< ...
   double duration_s{0.0};  ///< > 0: instead of the scenario's duration
 };
 
@@ -31,8 +31,10 @@ struct SimAnswer {
 class CellLink {
  public:
   virtual ~CellLink() = default;
-  /// Publishes a depth frame and its CameraInfo; the controller's answer to it, or none (timeout).
-  virtual std::optional<SimAnswer> frame(const plain::Image& image, const plain::CameraInfo& info) = 0;
+  /// Publishes the arm's joint state, then a depth frame and its CameraInfo of the same stamp; the controller's
+  /// answer to the frame (after its answer to the state), or none (timeout).
+  virtual std::optional<SimAnswer> state_and_frame(const plain::JointState& state, const plain::Image& image,
+                                                   const plain::CameraInfo& info) = 0;
   /// Publishes the arm's joint state; the controller's answer to it, or none (timeout).
   virtual std::optional<SimAnswer> state(const plain::JointState& state) = 0;
 };
@@ -40,10 +42,11 @@ class CellLink {
 /// What the ROS side publishes once: the camera's pose, the start configuration and the task.
 struct CellInfo {
   std::vector<std::string> joint_names;
-  std::vector<double> start;       ///< the arm's configuration at t = 0
-  plain::Transform camera_pose;    ///< base <- optical frame
-  plain::JointTrajectory task;     ///< the global path (positions only)
-  double duration_s{0.0};          ///< simulated time
+  std::vector<double> start;      ///< the arm's configuration at t = 0
+  plain::Transform camera_pose;   ///< base <- optical frame
+  plain::CameraInfo camera_info;  ///< the camera's intrinsics (published before the first frame too)
+  plain::JointTrajectory task;    ///< the global path (positions only)
+  double duration_s{0.0};         ///< simulated time
 };
 
 /// One scenario, run in closed loop against a controller over a CellLink.
@@ -57,8 +60,9 @@ class SimulatedCell {
 
   [[nodiscard]] const CellInfo& info() const;
 
-  /// Runs the loop paced to the wall clock (stamps: the system clock at the first step plus t); returns the ground-truth report (JSON, as
-  /// `veer simulate --report` writes it). `timeouts` counts steps the controller did not answer (the arm stopped).
+  /// Runs the loop paced to the wall clock (stamps: the system clock at the first step plus t); returns the
+  /// ground-truth report (JSON, as `veer simulate --report` writes it). `timeouts` counts steps the controller did not
+  /// answer (the arm stopped).
   std::string run(CellLink& link, int& timeouts, bool& collided, bool& reached_goal);
 
  private:

@@ -1,18 +1,19 @@
 // veer_node: the avoidance controller as a ROS 1 node. Depth images (with CameraInfo) or point clouds, the camera
 // pose from tf, joint states and a task in; a command for the arm and the status out. Topics, parameters and the
 // fail-safe rules: docs/ros.md.
+#include <baxter_core_msgs/JointCommand.h>
 #include <ros/ros.h>
 #include <std_msgs/Float64MultiArray.h>
-#include <visualization_msgs/MarkerArray.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -51,19 +52,26 @@ double percentile(std::vector<double> v, double p) {
 
 class VeerNode {
  public:
-  VeerNode(ros::NodeHandle& nh, ros::NodeHandle& pn, const NodeParams& params)
-      : node_(params), listener_(tf_buffer_) {
+  VeerNode(ros::NodeHandle& nh, ros::NodeHandle& pn, const NodeParams& params) : node_(params), listener_(tf_buffer_) {
     base_frame_ = pn.param<std::string>("base_frame", "base");
     state_timeout_s_ = pn.param("state_timeout", 0.2);
+    frame_hold_s_ = pn.param("frame_hold", 0.02);
     stats_file_ = pn.param<std::string>("stats_file", "");
     const std::string output = pn.param<std::string>("output", "trajectory");
-    if (output != "trajectory" && output != "position") {
-      throw InputError("~output: '" + output + "' is neither 'trajectory' nor 'position'");
+    if (output != "trajectory" && output != "position" && output != "baxter") {
+      throw InputError("~output: '" + output + "' is not 'trajectory', 'position' or 'baxter'");
     }
     position_output_ = output == "position";
+    baxter_output_ = output == "baxter";
     control_period_s_ = 1.0 / pn.param("control_rate", 100.0);
-    command_pub_ = position_output_ ? nh.advertise<std_msgs::Float64MultiArray>("command", 10)
-                                    : nh.advertise<trajectory_msgs::JointTrajectory>("command", 10);
+    if (baxter_output_) {  // the Baxter SDK's joint command topic of one limb
+      const std::string side = pn.param<std::string>("baxter_side", "left");
+      command_pub_ = nh.advertise<baxter_core_msgs::JointCommand>("/robot/limb/" + side + "/joint_command", 10);
+    } else if (position_output_) {
+      command_pub_ = nh.advertise<std_msgs::Float64MultiArray>("command", 10);
+    } else {
+      command_pub_ = nh.advertise<trajectory_msgs::JointTrajectory>("command", 10);
+    }
     diagnostics_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("diagnostics", 50);
     markers_pub_ = pn.advertise<visualization_msgs::MarkerArray>("markers", 2);
     const auto hints = ros::TransportHints().tcpNoDelay();
@@ -111,7 +119,21 @@ class VeerNode {
     report(subs_[1].getTopic(), node_.on_camera_info(from_ros(*msg)));
   }
 
+  // A frame newer than the newest joint state waits (at most ~frame_hold) for the state of its time, so that the
+  // arm is removed from it where it was: topics arrive in any order.
   void on_image(const sensor_msgs::Image::ConstPtr& msg) {
+    const ros::Time state = to_ros(node_.last_state_stamp());
+    if (!state.isZero() && state < msg->header.stamp) {
+      if (held_) process_image(held_);  // a newer frame replaces it: use the older one now
+      held_ = msg;
+      held_since_ = ros::WallTime::now();
+      return;
+    }
+    process_image(msg);
+  }
+
+  void process_image(sensor_msgs::Image::ConstPtr msg) {  // by value: it may be held_
+    held_.reset();
     const auto X_WC = camera_pose(msg->header.frame_id);
     if (!X_WC) {
       node_.input_fault("camera", "no camera pose from tf");
@@ -182,10 +204,12 @@ class VeerNode {
     StepAnswer answer;
     report(subs_[3].getTopic(), node_.on_joint_state(from_ros(*msg), answer));
     publish(answer);
+    if (held_ && !(msg->header.stamp < held_->header.stamp)) process_image(held_);
   }
 
   // No joint states for longer than state_timeout: the arm's state is unknown, stop it.
   void on_watchdog(const ros::TimerEvent&) {
+    if (held_ && (ros::WallTime::now() - held_since_).toSec() > frame_hold_s_) process_image(held_);
     const ros::Time now = ros::Time::now();
     const ros::Time last = to_ros(node_.last_state_stamp());
     if (last.isZero() || (now - last).toSec() <= state_timeout_s_) {
@@ -199,7 +223,13 @@ class VeerNode {
 
   void publish(const StepAnswer& a) {
     const trajectory_msgs::JointTrajectory command = to_ros(a.command);
-    if (position_output_) {
+    if (baxter_output_) {
+      baxter_core_msgs::JointCommand out;
+      out.mode = baxter_core_msgs::JointCommand::POSITION_MODE;
+      out.names = command.joint_names;
+      out.command = position_setpoint(command).data;
+      command_pub_.publish(out);
+    } else if (position_output_) {
       command_pub_.publish(position_setpoint(command));
     } else {
       command_pub_.publish(command);
@@ -237,17 +267,22 @@ class VeerNode {
     std::ofstream out(stats_file_);
     out << "{\"steps\": " << steps_ << ", \"errors\": " << errors_ << ", \"frames_used\": " << latency_ms_.size()
         << ", \"latency_ms\": {\"median\": " << percentile(latency_ms_, 0.5)
-        << ", \"p95\": " << percentile(latency_ms_, 0.95) << "}, \"cycle_ms\": {\"median\": "
-        << percentile(cycle_ms_, 0.5) << ", \"p95\": " << percentile(cycle_ms_, 0.95) << "}}\n";
+        << ", \"p95\": " << percentile(latency_ms_, 0.95)
+        << "}, \"cycle_ms\": {\"median\": " << percentile(cycle_ms_, 0.5)
+        << ", \"p95\": " << percentile(cycle_ms_, 0.95) << "}}\n";
   }
 
   AvoidanceNode node_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener listener_;
   std::string base_frame_;
-  double state_timeout_s_{0.1};
+  double state_timeout_s_{0.2};
+  double frame_hold_s_{0.02};
+  sensor_msgs::Image::ConstPtr held_;  // a frame waiting for the joint state of its time
+  ros::WallTime held_since_;
   double control_period_s_{0.01};
   bool position_output_{false};
+  bool baxter_output_{false};
   bool watchdog_stopped_{false};
   std::string stats_file_;
   ros::Publisher command_pub_, diagnostics_pub_, markers_pub_;

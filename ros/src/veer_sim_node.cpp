@@ -8,6 +8,7 @@
 #include <rosbag/bag.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 
+#include <deque>
 #include <exception>
 #include <fstream>
 #include <map>
@@ -41,7 +42,7 @@ class RosLink final : public CellLink {
       bag_.emplace();
       bag_->open(bag_path, rosbag::bagmode::Write);
       topics_ = {nh.resolveName("depth/image"), nh.resolveName("depth/camera_info"), nh.resolveName("joint_states"),
-                 nh.resolveName("task"), nh.resolveName("command"), nh.resolveName("diagnostics")};
+                 nh.resolveName("task"),        nh.resolveName("command"),           nh.resolveName("diagnostics")};
       tf2_msgs::TFMessage tf;
       tf.transforms.push_back(camera_tf_);
       record("/tf_static", tf, camera_tf_.header.stamp);
@@ -63,9 +64,15 @@ class RosLink final : public CellLink {
     record(topics_.size() > 3 ? topics_[3] : "", task_msg, task_msg.header.stamp);
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
     while (ros::ok() && ros::WallTime::now() < deadline) {
-      if (image_pub_.getNumSubscribers() > 0 && state_pub_.getNumSubscribers() > 0 &&
-          task_pub_.getNumSubscribers() > 0 && command_sub_.getNumPublishers() > 0 &&
-          diagnostics_sub_.getNumPublishers() > 0) {
+      if (image_pub_.getNumSubscribers() > 0 && info_pub_.getNumSubscribers() > 0 &&
+          state_pub_.getNumSubscribers() > 0 && task_pub_.getNumSubscribers() > 0 &&
+          command_sub_.getNumPublishers() > 0 && diagnostics_sub_.getNumPublishers() > 0) {
+        // The intrinsics first, so that the first frame finds them (topics arrive in any order).
+        sensor_msgs::CameraInfo info_msg = to_ros(info_.camera_info);
+        info_msg.header.stamp = ros::Time::now();
+        info_msg.header.frame_id = camera_frame_;
+        info_pub_.publish(info_msg);
+        record(topics_.empty() ? "" : topics_[1], info_msg, info_msg.header.stamp);
         plain::JointState js;
         js.header.stamp = from_ros(ros::Time::now());
         js.name = info_.joint_names;
@@ -81,7 +88,11 @@ class RosLink final : public CellLink {
     return false;
   }
 
-  std::optional<SimAnswer> frame(const plain::Image& image, const plain::CameraInfo& info) override {
+  std::optional<SimAnswer> state_and_frame(const plain::JointState& js, const plain::Image& image,
+                                           const plain::CameraInfo& info) override {
+    const sensor_msgs::JointState state_msg = to_ros(js);
+    state_pub_.publish(state_msg);
+    record(topics_.empty() ? "" : topics_[2], state_msg, state_msg.header.stamp);
     sensor_msgs::CameraInfo info_msg = to_ros(info);
     info_msg.header.frame_id = camera_frame_;
     sensor_msgs::Image image_msg = to_ros(image);
@@ -90,6 +101,7 @@ class RosLink final : public CellLink {
     image_pub_.publish(image_msg);
     record(topics_.empty() ? "" : topics_[1], info_msg, info_msg.header.stamp);
     record(topics_.empty() ? "" : topics_[0], image_msg, image_msg.header.stamp);
+    if (!wait(state_msg.header.stamp, answers_, timeout_s_)) return std::nullopt;
     return wait(image_msg.header.stamp, frame_answers_, timeout_s_);
   }
 
@@ -110,10 +122,11 @@ class RosLink final : public CellLink {
     while (ros::ok() && ros::WallTime::now() < deadline) {
       const auto d = answers.find(stamp);
       const auto c = commands_.find(stamp);
-      if (d != answers.end() && c != commands_.end()) {
-        SimAnswer a{from_ros(c->second), from_ros(d->second)};
+      if (d != answers.end() && c != commands_.end() && !c->second.empty()) {
+        SimAnswer a{from_ros(c->second.front()), from_ros(d->second)};
         answers.erase(d);
-        commands_.erase(c);
+        c->second.pop_front();
+        if (c->second.empty()) commands_.erase(c);
         return a;
       }
       ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.001));
@@ -123,7 +136,7 @@ class RosLink final : public CellLink {
 
   void on_command(const trajectory_msgs::JointTrajectory::ConstPtr& msg) {
     record(topics_.empty() ? "" : topics_[4], *msg, msg->header.stamp);
-    commands_[msg->header.stamp] = *msg;
+    commands_[msg->header.stamp].push_back(*msg);  // in publication order: the state's answer, then the frame's
   }
 
   void on_diagnostics(const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
@@ -155,7 +168,7 @@ class RosLink final : public CellLink {
   ros::Subscriber command_sub_, diagnostics_sub_;
   tf2_ros::StaticTransformBroadcaster tf_;
   geometry_msgs::TransformStamped camera_tf_;
-  std::map<ros::Time, trajectory_msgs::JointTrajectory> commands_;
+  std::map<ros::Time, std::deque<trajectory_msgs::JointTrajectory>> commands_;
   std::map<ros::Time, diagnostic_msgs::DiagnosticArray> answers_;
   std::map<ros::Time, diagnostic_msgs::DiagnosticArray> frame_answers_;
   std::optional<rosbag::Bag> bag_;

@@ -1,6 +1,9 @@
 // Drives veer_node through its fail-safe cases with real traffic: the first camera frame, tf and task of a bag
 // recorded from the simulated loop, and joint states at the start configuration.
 //   fault_driver camera BAG          publishes the camera (frames at 30 Hz, CameraInfo, static tf) until killed
+//   fault_driver baxter BAG          publishes task and joint states; checks that the node commands the Baxter
+//                                    SDK's topic: baxter_core_msgs/JointCommand in position mode, the chain's
+//                                    joints, finite positions within a control period's travel of the state
 //   fault_driver check BAG READY     publishes task and joint states (100 Hz) and checks, in order:
 //     1. the node follows the task;
 //     2. joint states with NaN, an image with the wrong encoding, an image whose size is not its CameraInfo's,
@@ -8,6 +11,7 @@
 //        a stop, and the node answers again (follows) once good messages return;
 //     3. touches READY, and once the camera publisher has been killed: a stop within 0.2 s of its last frame.
 // Exit code 0 when every check passed; each failure is printed.
+#include <baxter_core_msgs/JointCommand.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/ros.h>
 #include <rosbag/bag.h>
@@ -72,6 +76,39 @@ int run_camera(const Recorded& r) {
   return 0;
 }
 
+int run_baxter(const Recorded& r) {
+  ros::NodeHandle nh;
+  auto state_pub = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
+  auto task_pub = nh.advertise<trajectory_msgs::JointTrajectory>("task", 1, true);
+  task_pub.publish(r.task);
+  int received = 0, good = 0;
+  std::string problem;
+  auto sub = nh.subscribe<baxter_core_msgs::JointCommand>(
+      "/robot/limb/left/joint_command", 10, [&](const baxter_core_msgs::JointCommand::ConstPtr& m) {
+        ++received;
+        bool ok = m->mode == baxter_core_msgs::JointCommand::POSITION_MODE && m->names == r.task.joint_names &&
+                  m->command.size() == m->names.size();
+        for (std::size_t i = 0; ok && i < m->command.size(); ++i) {
+          // The arm is at rest at the start: a position command moves at most a control period's travel.
+          ok = std::isfinite(m->command[i]) && std::abs(m->command[i] - r.state.position[i]) < 0.05;
+        }
+        if (ok) ++good;
+        if (!ok && problem.empty()) problem = "a command with the wrong mode, names or positions";
+      });
+  ros::Rate rate(100.0);
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(15.0);
+  while (ros::ok() && good < 20 && problem.empty() && ros::WallTime::now() < end) {
+    sensor_msgs::JointState js = r.state;
+    js.header.stamp = ros::Time::now();
+    state_pub.publish(js);
+    ros::spinOnce();
+    rate.sleep();
+  }
+  std::printf("%s: %d Baxter joint commands received, %d good%s%s\n", good >= 20 && problem.empty() ? "ok" : "FAIL",
+              received, good, problem.empty() ? "" : "; ", problem.c_str());
+  return good >= 20 && problem.empty() ? 0 : 1;
+}
+
 class Checker {
  public:
   explicit Checker(const Recorded& r) : r_(r) {
@@ -87,12 +124,10 @@ class Checker {
 
   int run(const std::string& ready) {
     check(wait_for([&] { return following_; }, 15.0), "the node follows the task with good inputs");
-    fault("joint_states with a NaN position", "/joint_states", "not finite", [&](sensor_msgs::JointState& js) {
-      js.position[0] = std::numeric_limits<double>::quiet_NaN();
-    });
-    fault_image("an image with the wrong encoding", "encoding 'rgb8'", [&](sensor_msgs::Image& im) {
-      im.encoding = "rgb8";
-    });
+    fault("joint_states with a NaN position", "/joint_states", "not finite",
+          [&](sensor_msgs::JointState& js) { js.position[0] = std::numeric_limits<double>::quiet_NaN(); });
+    fault_image("an image with the wrong encoding", "encoding 'rgb8'",
+                [&](sensor_msgs::Image& im) { im.encoding = "rgb8"; });
     fault_image("an image whose size is not its CameraInfo's", "but its CameraInfo says", [&](sensor_msgs::Image& im) {
       im.height /= 2;
       im.data.resize(static_cast<std::size_t>(im.step) * im.height);
@@ -103,7 +138,8 @@ class Checker {
       }
     });
     std::ofstream(ready) << "ready\n";
-    const bool lost = wait_for([&] { return !last_image_.isZero() && (ros::Time::now() - last_image_).toSec() > 0.1; }, 15.0);
+    const bool lost =
+        wait_for([&] { return !last_image_.isZero() && (ros::Time::now() - last_image_).toSec() > 0.1; }, 15.0);
     check(lost, "the camera publisher was killed");
     if (lost) {
       const ros::Time last = last_image_;
@@ -152,7 +188,7 @@ class Checker {
     }
     check(stopped, what + ": stop");
     check(matching == 1 && on_topic == 1, what + ": one error naming " + topic + " and '" + keyword + "' (" +
-                                               std::to_string(on_topic) + " errors on the topic)");
+                                              std::to_string(on_topic) + " errors on the topic)");
     following_ = false;
     check(wait_for([&] { return following_; }, 3.0), what + ": the node follows again on good messages");
   }
@@ -195,7 +231,8 @@ class Checker {
       if (kv.key == "action") action = kv.value;
     }
     if (action != "stop") following_ = true;
-    if (action == "stop" && stop_seen_.isZero() && msg->header.stamp > watch_stop_after_) stop_seen_ = msg->header.stamp;
+    if (action == "stop" && stop_seen_.isZero() && msg->header.stamp > watch_stop_after_)
+      stop_seen_ = msg->header.stamp;
   }
 
   void on_log(const rosgraph_msgs::Log::ConstPtr& msg) {
@@ -236,7 +273,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (role == "camera") return run_camera(r);
+  if (role == "baxter") return run_baxter(r);
   if (role == "check" && argc == 4) return Checker(r).run(argv[3]);
-  std::fprintf(stderr, "usage: fault_driver camera|check BAG [READY]\n");
+  std::fprintf(stderr, "usage: fault_driver camera|baxter|check BAG [READY]\n");
   return 2;
 }

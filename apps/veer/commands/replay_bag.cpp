@@ -106,17 +106,22 @@ void run(const ReplayBagOptions& o, Context& context) {
       ++matching;
     } else if (differences.size() < 10) {
       differences.push_back(d.trigger + " at " + std::to_string(d.stamp_s) + ": live " + d.action + " (" + d.reason +
-                            "), replay " + (r == replayed.end() ? "none" : r->second.action + " (" + r->second.reason + ")"));
+                            "), replay " +
+                            (r == replayed.end() ? "none" : r->second.action + " (" + r->second.reason + ")"));
     }
   }
-  std::cout << "replay-bag " << o.bag << ": " << live.size() << " live decisions, " << replayed.size()
-            << " replayed, " << matching << " identical (action, reason, speed factor); " << problems
-            << " input problems" << (first_problem.empty() ? "" : " (first: " + first_problem + ")") << "\n";
+  std::cout << "replay-bag " << o.bag << ": " << live.size() << " live decisions, " << replayed.size() << " replayed, "
+            << matching << " identical (action, reason, speed factor); " << problems << " input problems"
+            << (first_problem.empty() ? "" : " (first: " + first_problem + ")") << "\n";
   for (const auto& [action, n] : actions) std::cout << "  " << action << ": " << n << "\n";
   for (const auto& d : differences) std::cout << "  differs: " << d << "\n";
   if (!o.report.empty()) {
-    nlohmann::json j{{"bag", o.bag},          {"live_decisions", live.size()}, {"replayed_decisions", replayed.size()},
-                     {"identical", matching}, {"input_problems", problems},   {"actions", actions},
+    nlohmann::json j{{"bag", o.bag},
+                     {"live_decisions", live.size()},
+                     {"replayed_decisions", replayed.size()},
+                     {"identical", matching},
+                     {"input_problems", problems},
+                     {"actions", actions},
                      {"differences", differences}};
     std::ofstream out(o.report);
     out << j.dump(2) << "\n";

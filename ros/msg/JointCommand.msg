@@ -1,0 +1,10 @@
+# baxter_core_msgs/JointCommand, as the Baxter SDK publishes it (its field list): the command veer_node sends on
+# /robot/limb/<side>/joint_command in ~output baxter. C++ header generated at build time with gencpp.
+int32 mode
+float64[] command
+string[] names
+
+int32 POSITION_MODE=1
+int32 VELOCITY_MODE=2
+int32 TORQUE_MODE=3
+int32 RAW_POSITION_MODE=4
