@@ -16,3 +16,21 @@ add_test(NAME ros.baxter_output
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/baxter_output.sh $<TARGET_FILE_DIR:veer_node>
           $<TARGET_FILE:veer_ros_fault_driver> ${ros_out}/closed_loop/loop.bag ${ros_out}/baxter)
 set_tests_properties(ros.baxter_output PROPERTIES LABELS ros TIMEOUT 60 FIXTURES_REQUIRED ros_bag RESOURCE_LOCK ros_cpu)
+
+# veer replay-bag's command-line contract: unreadable bags are one-line errors naming the file (exit 2).
+if(VEER_BUILD_APPS)
+  set(bad_bags ${CMAKE_CURRENT_BINARY_DIR}/bad_bags)
+  file(MAKE_DIRECTORY ${bad_bags})
+  file(WRITE ${bad_bags}/not_a_bag.bag "#ROSBAG V2.0\ntruncated")
+  veer_add_cli_test(replay_bag_missing ARGS replay-bag ${bad_bags}/missing.bag EXIT 2
+                    OUTPUT "veer: error: .*missing\\.bag")
+  veer_add_cli_test(replay_bag_corrupt ARGS replay-bag ${bad_bags}/not_a_bag.bag EXIT 2
+                    OUTPUT "veer: error: .*not_a_bag\\.bag")
+  veer_add_cli_test(replay_bag_help ARGS replay-bag --help OUTPUT "same decisions|recorded live")
+  set_tests_properties(cli.replay_bag_missing cli.replay_bag_corrupt cli.replay_bag_help PROPERTIES LABELS ros)
+endif()
+
+# The message readers, without ROS (plain structs).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+veer_add_test(veer_ros_messages_test SOURCES messages_test.cpp DEPS veer_ros_node_core)
