@@ -92,6 +92,7 @@ class LinkPolicy final : public sim::Policy {
     if (in.new_frame) render_frame(in);  // before the step's instant: the stamp is the capture time
     if (!started_) {                     // the clock starts with the first step, after the loop's set-up
       started_ = true;
+      connected_ = link_.connect();
       start_ = std::chrono::steady_clock::now();
       t0_s_ = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() - in.t_s;
     }
@@ -101,6 +102,10 @@ class LinkPolicy final : public sim::Policy {
         start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(in.t_s));
     std::this_thread::sleep_until(due - std::chrono::microseconds(300));
     while (std::chrono::steady_clock::now() < due) {
+    }
+    if (!connected_) {
+      ++timeouts;
+      return stop(avoidance::Reason::kStaleData);
     }
     const plain::Time stamp = plain::Time::from_seconds(t0_s_ + in.t_s);
     plain::JointState js;
@@ -145,6 +150,7 @@ class LinkPolicy final : public sim::Policy {
   std::vector<std::string> names_;
   robot::LinkPoses poses_;
   bool started_{false};
+  bool connected_{false};
   std::chrono::steady_clock::time_point start_;
   double t0_s_{0.0};  // ROS time (the system clock) of t = 0
   std::vector<geometry::PlacedShape> shapes_;

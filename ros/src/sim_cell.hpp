@@ -31,6 +31,8 @@ struct SimAnswer {
 class CellLink {
  public:
   virtual ~CellLink() = default;
+  /// Called once, at the first step: true once the controller is connected and answers.
+  virtual bool connect() = 0;
   /// Publishes the arm's joint state, then a depth frame and its CameraInfo of the same stamp; the controller's
   /// answer to the frame (after its answer to the state), or none (timeout).
   virtual std::optional<SimAnswer> state_and_frame(const plain::JointState& state, const plain::Image& image,

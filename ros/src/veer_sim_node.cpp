@@ -56,7 +56,7 @@ class RosLink final : public CellLink {
   RosLink& operator=(const RosLink&) = delete;
 
   // Waits until veer_node is connected and answers a joint state at the start configuration.
-  bool handshake() {
+  bool connect() override {
     plain::JointTrajectory task = info_.task;
     task.header.stamp = from_ros(ros::Time::now());
     const trajectory_msgs::JointTrajectory task_msg = to_ros(task);
@@ -195,14 +195,12 @@ int main(int argc, char** argv) {
     veer::rosnode::RosLink link(nh, cell.info(), pn.param<std::string>("base_frame", "base"),
                                 pn.param<std::string>("camera_frame", "camera_depth_optical_frame"),
                                 pn.param("answer_timeout", 1.0), bag);
-    if (!link.handshake()) {
-      ROS_FATAL("veer_sim_node: no answer from the controller on %s within 20 s", nh.resolveName("command").c_str());
-      return 1;
-    }
     int timeouts = 0;
     bool collided = false, reached = false;
     const std::string json = cell.run(link, timeouts, collided, reached);
     if (!report.empty()) std::ofstream(report) << json;
+    if (timeouts > 0)
+      ROS_ERROR("veer_sim_node: %d steps without an answer on %s", timeouts, nh.resolveName("command").c_str());
     ROS_INFO("veer_sim_node: done: %s, goal %s, %d unanswered steps", collided ? "COLLISION" : "no collision",
              reached ? "reached" : "NOT reached", timeouts);
     return collided || !reached || timeouts > 0 ? 1 : 0;
