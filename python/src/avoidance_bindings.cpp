@@ -180,6 +180,21 @@ void bind_avoidance(py::module_& m) {
                      "A step computing longer than this stops the arm (s, >= 0; 0 = off).")
       .def_readwrite("max_path_checks", &ControllerConfig::max_path_checks,
                      "Samples a path check may spend before it counts as a collision (> 0).")
+      .def_readwrite("real_time", &ControllerConfig::real_time,
+                     "Wall-clock re-plan budget and deadline on (real use); off: work budgets only (reproducible).")
+      .def_readwrite("ssm", &ControllerConfig::ssm, "Speed and separation monitoring (ISO/TS 15066) on.")
+      .def_readwrite("camera_latency_s", &ControllerConfig::camera_latency_s,
+                     "Age of a frame when it reaches the controller (s, >= 0).")
+      .def_readwrite("command_latency_s", &ControllerConfig::command_latency_s,
+                     "Time from a decision to its first effect on the arm (s, >= 0).")
+      .def_readwrite("control_period_s", &ControllerConfig::control_period_s, "Period of the steps (s, > 0).")
+      .def_readwrite("braking_deceleration", &ControllerConfig::braking_deceleration,
+                     "Deceleration every joint can brake with (rad/s^2, > 0).")
+      .def_readwrite("braking_jerk", &ControllerConfig::braking_jerk, "Jerk limit of that braking (rad/s^3, > 0).")
+      .def_readwrite("unknown_obstacle_speed_mps", &ControllerConfig::unknown_obstacle_speed_mps,
+                     "Speed of an obstacle whose speed is not known yet (m/s, >= 0).")
+      .def_readwrite("intrusion_distance_m", &ControllerConfig::intrusion_distance_m,
+                     "C of ISO/TS 15066: reach of a body part past its perceived hull (m, >= 0).")
       .def(
           "validate", [](const ControllerConfig& c) { c.validate("ControllerConfig"); },
           "Raises ValueError naming the field when a value is out of range.");

@@ -229,6 +229,8 @@ void bind_perception(py::module_& m) {
       .def_readwrite("static_dilation_voxels", &PipelineParams::static_dilation_voxels, "Growth of learned voxels.")
       .def_readwrite("cloud_min_range_m", &PipelineParams::cloud_min_range_m, "Clouds: nearer returns invalid.")
       .def_readwrite("cloud_max_range_m", &PipelineParams::cloud_max_range_m, "Clouds: farther returns invalid.")
+      .def_readwrite("max_blind_fraction", &PipelineParams::max_blind_fraction,
+                     "Above this fraction of unseen workspace pixels a frame is blind (1 = never).")
       .def(
           "validate", [](const PipelineParams& p) { p.validate(); }, "Raises ValueError naming an unusable field.");
 

@@ -148,6 +148,7 @@ class PipelineParams:
     static_dilation_voxels: int
     cloud_min_range_m: float
     cloud_max_range_m: float
+    max_blind_fraction: float
     def __init__(self) -> None: ...
     def validate(self) -> None: ...
 
@@ -312,6 +313,15 @@ class ControllerConfig:
     stale_timeout_s: float
     deadline_s: float
     max_path_checks: int
+    real_time: bool
+    ssm: bool
+    camera_latency_s: float
+    command_latency_s: float
+    control_period_s: float
+    braking_deceleration: float
+    braking_jerk: float
+    unknown_obstacle_speed_mps: float
+    intrusion_distance_m: float
     def __init__(self) -> None: ...
     @staticmethod
     def from_yaml(text: str) -> ControllerConfig: ...

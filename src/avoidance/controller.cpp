@@ -18,6 +18,9 @@ namespace detail {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Clock skew (s) tolerated between a frame's stamp and the robot state's time before the frame counts as stamped
+// in the future.
+constexpr double kFutureFrameTolerance = 0.005;
 
 planning::PlannerOptions planner_options(const ControllerConfig& c) {
   planning::PlannerOptions o;
@@ -124,6 +127,8 @@ Decision decide(ControllerContext& c, ControllerMemory& m, const ControllerInput
   if (!(in.t_s - m.seen->timestamp_s <= config.camera_latency_s + config.stale_timeout_s)) {
     return stop(std::move(d), Reason::kStaleData);
   }
+  // A frame stamped after the robot state's time comes from a clock that cannot be trusted (NaN included).
+  if (!(m.seen->timestamp_s <= in.t_s + kFutureFrameTolerance)) return stop(std::move(d), Reason::kUnusableFrame);
 
   const collision::MonitorResult& closest = measure_closest(c, in, d);
   if (closest.status == collision::MonitorStatus::kInvalidInput) return stop(std::move(d), Reason::kInvalidState);

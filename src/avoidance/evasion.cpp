@@ -77,6 +77,18 @@ Evasion evade(ControllerContext& c, ControllerMemory& m, const ControllerInput& 
       ranked.emplace_back(-clearance, static_cast<int>(i));
     }
   }
+  if (ranked.empty()) {
+    // Nothing nearby gets clear of everywhere the obstacles may go: then away from where they are, gaining
+    // clearance at every probe of the way (better than waiting for them where they are heading).
+    const ObstacleQuery where_they_are_now = c.query(m.seen, 0.0, 0.0);
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      double clearance = where_they_are_now.dynamic_clearance(candidates[i]);
+      for (double f : c.evasion.probe_fractions) {
+        clearance = std::min(clearance, where_they_are_now.dynamic_clearance(q + f * (candidates[i] - q)));
+      }
+      if (clearance >= distance + c.evasion.min_gain_m) ranked.emplace_back(-clearance, static_cast<int>(i));
+    }
+  }
   std::sort(ranked.begin(), ranked.end());
   // The motion itself is checked against the obstacles where they are now.
   const ObstacleQuery where_they_are =

@@ -281,6 +281,18 @@ TEST(Controller, StaleDataStops) {
   EXPECT_EQ(step_at(c, f.path, 0.0, &empty, 1.0).reason, Reason::kStaleData);
 }
 
+TEST(Controller, AFrameStampedInTheFutureStops) {
+  Fixture f;
+  perception::ObstacleSet empty;
+  empty.status = perception::FrameStatus::kOk;
+  empty.timestamp_s = 1.0;
+  Controller c(f.robot, {}, test_config());
+  EXPECT_EQ(step_at(c, f.path, 0.0, &empty, 1.0).action, Action::kFollow);
+  const Decision d = step_at(c, f.path, 0.0, &empty, 0.9);  // the robot's clock is behind the camera's
+  EXPECT_EQ(d.action, Action::kStop);
+  EXPECT_EQ(d.reason, Reason::kUnusableFrame);
+}
+
 TEST(Controller, TooCloseStopsAndResumesOnlyBeyondTheResumeDistance) {
   Fixture f;
   ControllerConfig config = test_config();

@@ -22,6 +22,9 @@ def arm_scene(offset):
     robot = veer.baxter("left", padding=0.02)
     elbow = robot.fk(Q)[robot.link_names.index("left_lower_elbow"), :3, 3]
     config = veer.ControllerConfig()
+    config.ssm = False  # the stages alone: speed and separation monitoring and latency have tests of their own
+    config.camera_latency_s = 0.0
+    config.command_latency_s = 0.0
     config.deadline_s = 0.0  # decisions depend on the inputs only (and the re-plan on its iteration cap)
     config.plan_budget_s = 5.0
     config.plan_max_iterations = 5000

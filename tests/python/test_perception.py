@@ -61,6 +61,14 @@ def test_numpy_cloud_is_the_same_cloud(shared_data):
             np.testing.assert_array_equal(a.vertices, b.vertices)
 
 
+def open_cell_params():
+    """Pipeline settings for a synthetic cell without floor or empty-cell frame: its open rays would count as an
+    unseen workspace, so the blind-frame check is off."""
+    params = veer.PipelineParams()
+    params.max_blind_fraction = 1.0
+    return params
+
+
 def synthetic_depth():
     """A Kinect V2 frame (millimetres) of two boxes in front of an empty background."""
     depth = np.zeros((424, 512), dtype=np.uint16)
@@ -87,7 +95,7 @@ def test_float_depth_is_rounded_to_millimetres():
     depth = synthetic_depth()
     metres = np.where(depth > 0, depth / 1000.0, np.nan).astype(np.float32)
     camera = veer.CameraModel.kinect_v2()
-    pipeline = veer.ObstaclePipeline()
+    pipeline = veer.ObstaclePipeline(open_cell_params())
     a = pipeline.process(depth, camera, veer.Pose())
     b = pipeline.process(metres, camera, veer.Pose())
     assert a.counts == b.counts and len(a) == len(b) == 2
