@@ -13,8 +13,8 @@ def fmt(v, digits=3):
 
 def main():
     data = json.load(open(sys.argv[1]))
-    print("| scenario | collided | min clearance (m) | goal at (s) | replans | stops | slowdowns | cycle median / p99 (ms, wall) | cycle CPU median / p99 (ms) | outcome |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| scenario | collided | min clearance (m) | approaching below safe (s) | goal at (s) | time ratio | replans | stops | slowdowns | max joint acc (rad/s²) / jerk (rad/s³) | cycle median / p99 (ms, wall) | cycle CPU median / p99 (ms) | outcome |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in data["scenarios"]:
         feasible = r["expect"]["feasible"]
         if r["collided"]:
@@ -26,8 +26,11 @@ def main():
         cycle = r.get("cycle_ms") or {}
         cpu = r.get("cycle_cpu_ms") or {}
         print(f"| {r['scenario']} | {'YES' if r['collided'] else 'no'} | {fmt(r['min_clearance'])} | "
-              f"{fmt(r['time_to_goal'], 2) if r['reached_goal'] else '-'} | {r['replans']} | {r['stops']} | "
-              f"{r['slowdowns']} | {fmt(cycle.get('median'), 1)} / {fmt(cycle.get('p99'), 1)} | "
+              f"{fmt(r.get('time_approaching_below_safe_s'), 2)} | "
+              f"{fmt(r['time_to_goal'], 2) if r['reached_goal'] else '-'} | {fmt(r.get('time_ratio'), 2)} | "
+              f"{r['replans']} | {r['stops']} | {r['slowdowns']} | "
+              f"{fmt(r.get('max_joint_acceleration_rad_s2'), 1)} / {fmt(r.get('max_joint_jerk_rad_s3'), 0)} | "
+              f"{fmt(cycle.get('median'), 1)} / {fmt(cycle.get('p99'), 1)} | "
               f"{fmt(cpu.get('median'), 1)} / {fmt(cpu.get('p99'), 1)} | {outcome} |")
 
 
