@@ -29,7 +29,7 @@ IN_HOUSE = {
 OTHER_WORK = {
     "replan": "simplifies for the rest of its budget and builds its FCL geometry every call",
     "points_to_hulls": "no clustering, one hull of the centres",
-    "octree_build": "inserts the raw points where veer inserts de-duplicated keys",
+    "octree_build": "octomap_keys inserts the same keys; the other two insert the raw points",
     "octree_query": "other queries on purpose",
     "gjk_penetrating": "FCL's contact query, not to veer's tolerance",
     "local_replan": "rebuilds SimpleSetup every case and checks motions by sampling",

@@ -298,6 +298,17 @@ void octree(benchmark::State& state, std::string name, double res, int method) {
       for (const auto& p : in.obstacle_points) tree.updateNode(octomap::point3d(p.x(), p.y(), p.z()), true, true);
       tree.updateInnerOccupancy();
       benchmark::DoNotOptimize(tree.size());
+    } else if (method == 3) {
+      // The same work as veer's side: the same de-duplicated voxels, one occupied update each.
+      octomap::OcTree tree(res);
+      for (const VoxelKey& k : keys) {
+        const Eigen::Vector3d c = perception::voxel_centre(k, res);
+        tree.updateNode(
+            octomap::point3d(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())), true,
+            true);
+      }
+      tree.updateInnerOccupancy();
+      benchmark::DoNotOptimize(tree.size());
     } else {
       octomap::OcTree tree(res);
       octomap::Pointcloud cloud;
@@ -350,6 +361,7 @@ void register_all() {
   for (const auto& [s, r] : cases) {
     const std::string c = s + "/" + res_name(r);
     reg("octree_build/" + c + "/veer", [s, r](benchmark::State& st) { octree(st, s, r, 0); });
+    reg("octree_build/" + c + "/octomap_keys", [s, r](benchmark::State& st) { octree(st, s, r, 3); });
     reg("octree_build/" + c + "/octomap_endpoints", [s, r](benchmark::State& st) { octree(st, s, r, 1); });
     reg("octree_build/" + c + "/octomap_raycast", [s, r](benchmark::State& st) { octree(st, s, r, 2); });
   }
