@@ -3,12 +3,14 @@
 // tests/planning/test_spaces.hpp) against plain OMPL SimpleSetup (RRTConnect + its simplifier).
 #include <benchmark/benchmark.h>
 
+#include <ompl/base/MotionValidator.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -218,6 +220,90 @@ void BM_ReplanOmplSimpleSetup(benchmark::State& state, int boxes) {
   report(state, times, solved, in_budget);
 }
 
+// OMPL doing the same work as veer's side: its SimpleSetup built once per case outside the timed region (as veer's
+// planner is), the same exact motion check (the world's is_motion_valid), RRTConnect, then as many shortcut
+// attempts as veer's planner makes (PlannerOptions::shortcut_attempts) instead of simplifying for the budget.
+class ExactMotions final : public ompl::base::MotionValidator {
+ public:
+  ExactMotions(const ompl::base::SpaceInformationPtr& si, const test::BoxWorld& world)
+      : ompl::base::MotionValidator(si), world_(world) {}
+  bool checkMotion(const ompl::base::State* a, const ompl::base::State* b) const override {
+    const bool ok = world_.is_motion_valid(values(a), values(b));
+    if (ok)
+      ++valid_;
+    else
+      ++invalid_;
+    return ok;
+  }
+  bool checkMotion(const ompl::base::State* a, const ompl::base::State* b,
+                   std::pair<ompl::base::State*, double>& last_valid) const override {
+    last_valid.second = 0.0;  // no partial motions: RRTConnect does not use them
+    if (last_valid.first != nullptr) si_->copyState(last_valid.first, a);
+    return checkMotion(a, b);
+  }
+
+ private:
+  static Eigen::Map<const Eigen::VectorXd> values(const ompl::base::State* s) {
+    return {s->as<ompl::base::RealVectorStateSpace::StateType>()->values, kJoints};
+  }
+  const test::BoxWorld& world_;
+};
+
+void BM_ReplanOmplSameWork(benchmark::State& state, int boxes) {
+  namespace ob = ompl::base;
+  namespace og = ompl::geometric;
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const std::vector<Case> suite = make_suite(boxes, 50);
+  const unsigned shortcuts = static_cast<unsigned>(PlannerOptions{}.shortcut_attempts);
+  std::vector<std::unique_ptr<og::SimpleSetup>> setups;
+  for (const Case& c : suite) {
+    auto space = std::make_shared<ob::RealVectorStateSpace>(kJoints);
+    ob::RealVectorBounds rb(kJoints);
+    rb.setLow(-2.5);
+    rb.setHigh(2.5);
+    space->setBounds(rb);
+    auto ss = std::make_unique<og::SimpleSetup>(space);
+    const test::BoxWorld* world = &c.world;
+    ss->setStateValidityChecker([world](const ob::State* s) {
+      return world->is_valid(
+          Eigen::Map<const Eigen::VectorXd>(s->as<ob::RealVectorStateSpace::StateType>()->values, kJoints));
+    });
+    ss->getSpaceInformation()->setMotionValidator(std::make_shared<ExactMotions>(ss->getSpaceInformation(), c.world));
+    ss->setPlanner(std::make_shared<og::RRTConnect>(ss->getSpaceInformation()));
+    ss->setup();
+    setups.push_back(std::move(ss));
+  }
+  std::vector<double> times;
+  std::size_t solved = 0, in_budget = 0, i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i % suite.size();
+    const Case& c = suite[k];
+    og::SimpleSetup& ss = *setups[k];
+    const auto t0 = Clock::now();
+    const LocalGoal goal = local_goal(c);
+    ss.clear();
+    ob::ScopedState<> start(ss.getStateSpace()), target(ss.getStateSpace());
+    for (int j = 0; j < kJoints; ++j) {
+      start[j] = c.global.front()(j);
+      target[j] = goal.q(j);
+    }
+    ss.setStartAndGoalStates(start, target);
+    const ob::PlannerStatus st = ss.solve(kBudget);
+    const bool ok = st == ob::PlannerStatus::EXACT_SOLUTION;
+    if (ok) {
+      og::PathGeometric& path = ss.getSolutionPath();
+      ss.getPathSimplifier()->shortcutPath(path, shortcuts);
+      benchmark::DoNotOptimize(path.length());
+    }
+    const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+    times.push_back(dt);
+    solved += ok;
+    in_budget += ok && dt <= kBudget;
+    ++i;
+  }
+  report(state, times, solved, in_budget);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -229,6 +315,8 @@ int main(int argc, char** argv) {
   for (const int boxes : {1, 3, 8}) {
     const std::string table = "local_replan/boxes7d=" + std::to_string(boxes);
     benchmark::RegisterBenchmark((table + "/veer").c_str(), BM_ReplanVeer, boxes)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((table + "/ompl_same_work").c_str(), BM_ReplanOmplSameWork, boxes)
+        ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark((table + "/ompl_simple_setup").c_str(), BM_ReplanOmplSimpleSetup, boxes)
         ->Unit(benchmark::kMillisecond);
   }
