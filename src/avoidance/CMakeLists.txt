@@ -11,5 +11,6 @@ veer_add_layer(avoidance
     path_ahead.cpp
     rejoin.cpp
     evasion.cpp
+    motion_forecast.cpp
     global_path.cpp
   PUBLIC_DEPS veer::collision veer::planning veer::perception veer::robot veer::geometry)

@@ -32,6 +32,15 @@ planning::PlannerOptions planner_options(const ControllerConfig& c) {
   return o;
 }
 
+// The plant as the controller knows it: the chain's velocity limits, its braking deceleration for every joint.
+planning::JointMotionLimits motion_limits_of(const robot::KinematicChain& chain, const ControllerConfig& c) {
+  const std::span<const double> v = chain.velocity_limits();
+  planning::JointMotionLimits limits;
+  limits.max_velocity = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  limits.max_acceleration = Eigen::VectorXd::Constant(chain.dof(), c.braking_deceleration);
+  return limits;
+}
+
 // Arc length per metre of the fastest point of the arm in any joint direction: no point of link k moves more
 // than sum_j c_kj |dq_j| <= |c_k| |dq| (Cauchy-Schwarz), so |dq| <= d / max_k |c_k| moves no point more than d.
 double metres_to_arc_length(const robot::MotionBound& bound) {
@@ -62,6 +71,7 @@ void take_frame(ControllerContext& c, ControllerMemory& m, const perception::Obs
   m.seen = &set;
   m.seen_frame = set.frame_id();
   c.monitor.set_obstacles(set);
+  c.forecaster.set_obstacles(set);
   m.plan_failed = false;
   m.ahead = m.seen;
   m.obstacle_speed = 0.0;
@@ -116,6 +126,7 @@ Decision decide(ControllerContext& c, ControllerMemory& m, const ControllerInput
   if (in.obstacles == nullptr) {
     m.seen = nullptr;
     c.monitor.clear_obstacles();
+    c.forecaster.clear_obstacles();
     return stop(std::move(d), Reason::kNoObstacleData);
   }
   // A frame is new when the caller says so, when it is another frame (its id) or lives elsewhere (re-taking a
@@ -182,6 +193,8 @@ ControllerContext::ControllerContext(robot::RobotModel r, std::span<const geomet
       checker(description, static_obstacle_set(static_scene)),
       limits(joint_bounds(robot.chain, "avoidance controller")),
       planner(planner_options(config)),
+      motion_limits(motion_limits_of(robot.chain, config)),
+      forecaster(description),
       arc_per_metre(metres_to_arc_length(description->motion_bound())),
       q(robot.chain.dof()),
       qdot_nominal(robot.chain.dof()) {

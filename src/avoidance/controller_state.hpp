@@ -16,6 +16,7 @@
 #include "veer/collision/distance_monitor.hpp"
 #include "veer/collision/path_checker.hpp"
 #include "veer/planning/local_planner.hpp"
+#include "veer/planning/time_parameterization.hpp"
 #include "veer/robot/robot_description.hpp"
 
 namespace veer::avoidance::detail {
@@ -29,6 +30,8 @@ constexpr double kCheckHysteresis = 0.01;
 // A motion that starts (or ends) closer to the static scene than static_clearance must keep only this much
 // (m) less than its ends have, so that an arm already near a table can still move away from it.
 constexpr double kStaticSlack = 1e-3;
+// Time step (s) at which a motion's clearance is forecast.
+constexpr double kForecastStep = 0.05;
 
 /// What the controller is made of: the shared robot description, the settings, the clock and the query
 /// workspaces (sized once). Changes only in its workspaces; everything a later step depends on is in
@@ -50,19 +53,22 @@ struct ControllerContext {
   /// none when the path cannot place it.
   [[nodiscard]] std::optional<planning::PathPosition> arm_position(const ControllerInput& in) const;
 
-  robot::RobotDescriptionPtr description;  ///< one description of the arm, shared by every query object below
-  const robot::RobotModel& robot;          ///< description's
-  ControllerConfig config;                 ///< validated settings
-  EvasionSettings evasion;                 ///< candidates of a step aside
-  StepClock clock;                         ///< times the stages and the deadline
-  collision::DistanceMonitor monitor;      ///< stage 1, measures ControllerMemory::seen
-  collision::PathChecker paths;            ///< stage 2, checks the path ahead
-  ObstacleChecker checker;                 ///< states and motions for the local goal, re-plans and steps aside
-  planning::JointBounds limits;            ///< the joint limits (the re-plan region stays within them)
-  planning::PlannerOptions planner;        ///< the local planner's settings
-  double arc_per_metre;                    ///< arc length per metre of the arm's fastest point (motion bound)
-  Eigen::VectorXd q;                       ///< the step's arm configuration (workspace)
-  Eigen::VectorXd qdot_nominal;            ///< the arm's joint velocity at speed factor 1 (workspace)
+  robot::RobotDescriptionPtr description;        ///< one description of the arm, shared by every query object below
+  const robot::RobotModel& robot;                ///< description's
+  ControllerConfig config;                       ///< validated settings
+  EvasionSettings evasion;                       ///< candidates of a step aside
+  StepClock clock;                               ///< times the stages and the deadline
+  collision::DistanceMonitor monitor;            ///< stage 1, measures ControllerMemory::seen
+  collision::PathChecker paths;                  ///< stage 2, checks the path ahead
+  ObstacleChecker checker;                       ///< states and motions for the local goal, re-plans and steps aside
+  planning::JointBounds limits;                  ///< the joint limits (the re-plan region stays within them)
+  planning::PlannerOptions planner;              ///< the local planner's settings
+  planning::JointMotionLimits motion_limits;     ///< the plant as the controller knows it: velocity and braking limits
+  collision::DistanceMonitor forecaster;         ///< measures forecast motions against the newest frame
+  std::vector<Eigen::Vector3d> forecast_shifts;  ///< per-obstacle displacements of one forecast step (workspace)
+  double arc_per_metre;                          ///< arc length per metre of the arm's fastest point (motion bound)
+  Eigen::VectorXd q;                             ///< the step's arm configuration (workspace)
+  Eigen::VectorXd qdot_nominal;                  ///< the arm's joint velocity at speed factor 1 (workspace)
 };
 
 /// Everything the controller remembers from one step to the next: with the step's input, it determines the
@@ -79,7 +85,6 @@ struct ControllerMemory {
   // Latches.
   bool stopped_close{false};            ///< set below the stop distance, cleared beyond the resume distance
   Eigen::VectorXd evasion_target;       ///< where the last step aside goes (empty: none)
-  double evasion_clearance{0.0};        ///< its clearance from where the obstacles may be, when chosen
   std::vector<Eigen::VectorXd> issued;  ///< waypoints of the last path this controller issued
   /// A failed re-plan is not retried until a new frame arrives or the arm is on another path.
   bool plan_failed{false};
@@ -111,6 +116,18 @@ Separation separation_terms(const ControllerConfig& config, double factor, const
 /// (1 when it is not closing in or the settings turn monitoring off).
 SeparationLimit separation_limit(ControllerContext& c, const ControllerMemory& m, const ControllerInput& in,
                                  const collision::MonitorResult& closest);
+
+/// The clearance a motion is forecast to keep (forecast_clearance()): its lowest over the horizon and the last.
+struct Forecast {
+  double lowest{0.0};  ///< m
+  double last{0.0};    ///< m, at the end of the horizon
+};
+/// The clearance (m) the arm is forecast to keep from the newest frame's obstacles, each moving on with its
+/// tracked velocity, over `horizon_s` from actuation: from its state (c.q, in.qdot) the arm moves straight to
+/// `target` at `speed_scale` within the plant limits (the velocity it does not carry on braked) and stays there.
+/// -infinity when the motion or the data cannot be judged (fail safe), +infinity without obstacles.
+Forecast forecast_clearance(ControllerContext& c, const ControllerMemory& m, const ControllerInput& in,
+                            const Eigen::VectorXd& target, double speed_scale, double horizon_s);
 
 /// Turns `d` into a protective stop for `reason` (what it measured stays).
 Decision stop(Decision d, Reason reason);

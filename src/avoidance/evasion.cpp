@@ -34,84 +34,125 @@ std::vector<Eigen::VectorXd> candidates_near(const ControllerContext& c, const p
   return candidates;
 }
 
+// How far ahead (s) a step aside is forecast, and by how much (m) its forecast must beat braking where the arm is.
+constexpr double kEvasionHorizon = 1.0;
+constexpr double kMinForecastGain = 0.005;
+// A step aside shorter than this (rad, every joint) is no step.
+constexpr double kMinStepRad = 0.02;
+// Points of a step aside at which its clearance must still be growing.
+constexpr int kPeakSamples = 8;
+
+// Tolerance (m) of "never closer": the adaptive path check proves a motion in steps that shrink with the margin
+// over the required clearance, so it needs some; the clearance peak cut (up_to_clearance_peak) keeps the motion
+// from closing in by more than its sampling.
+constexpr double kKeptTolerance = 0.002;
+
+// The clearance a step aside keeps from the obstacles where they are: inside the safe distance all of what the arm
+// has (it never closes in there), outside it the safe distance less the slack.
+double kept_clearance(const ControllerContext& c, double distance) {
+  return std::min(distance - kKeptTolerance, c.config.safe_distance_m - kClearanceSlack);
+}
+
+// The candidate cut back to where the clearance from the obstacles as they are stops growing along the straight
+// motion to it: braking anywhere on the way then never closes in (the clearance of a straight joint motion can
+// peak half way).
+Eigen::VectorXd up_to_clearance_peak(const ObstacleQuery& where_they_are, const Eigen::VectorXd& q,
+                                     const Eigen::VectorXd& candidate) {
+  double previous = where_they_are.dynamic_clearance(q);
+  for (int k = 1; k <= kPeakSamples; ++k) {
+    const double f = static_cast<double>(k) / kPeakSamples;
+    const double clearance = where_they_are.dynamic_clearance(q + f * (candidate - q));
+    if (clearance < previous) {
+      return k == 1 ? q : Eigen::VectorXd(q + (static_cast<double>(k - 1) / kPeakSamples) * (candidate - q));
+    }
+    previous = clearance;
+  }
+  return candidate;
+}
+
 }  // namespace
 
 Evasion evade(ControllerContext& c, ControllerMemory& m, const ControllerInput& in, double distance, Decision d) {
   if (!c.config.evade) return {false, std::move(d)};
   const Eigen::VectorXd& q = c.q;
   const planning::JointPath& path = *in.path;
-  // On the way to a step aside already: keep going while the motion there stays clear (re-deciding every frame
-  // would restart the arm from rest each time and get it nowhere).
-  if (m.evasion_target.size() == q.size() && path.waypoint_count() >= 2 && path.waypoint(1) == m.evasion_target &&
-      (std::isnan(in.path_s) || in.path_s < path.arc_length_at_waypoint(1))) {
-    // The target must still be clear of where the obstacles may be, and the way there of where they are.
-    bool clear =
-        c.query(m.ahead, 0.0, 0.0).dynamic_clearance(m.evasion_target) >= m.evasion_clearance - c.evasion.min_gain_m;
-    clear = clear && c.query(m.seen, distance - kClearanceSlack, 0.0).is_motion_valid(q, m.evasion_target);
-    if (clear) {
-      d.action = Action::kFollow;
-      d.reason = Reason::kEvading;
-      d.speed_factor = 1.0;
-      d.path.reset();
-      return {true, std::move(d)};
-    }
+  const bool under_way = m.evasion_target.size() == q.size() && path.waypoint_count() >= 2 &&
+                         path.waypoint(1) == m.evasion_target &&
+                         (std::isnan(in.path_s) || in.path_s < path.arc_length_at_waypoint(1));
+  const double kept = kept_clearance(c, distance);
+  const auto keep_going = [&d]() {
+    d.action = Action::kFollow;
+    d.reason = Reason::kEvading;
+    d.speed_factor = 1.0;
+    d.path.reset();
+    return Evasion{true, std::move(d)};
+  };
+  // Between frames nothing new is known: a step aside under way goes on while its way stays clear of where the
+  // obstacles are (re-deciding every step would restart the arm from rest each time and get it nowhere).
+  if (!in.new_frame) {
+    if (under_way && c.query(m.seen, kept, 0.0).is_motion_valid(q, m.evasion_target)) return keep_going();
+    return {false, std::move(d)};
   }
-  if (!in.new_frame) return {false, std::move(d)};
-  const ObstacleQuery where_they_may_be = c.query(m.ahead, 0.0, 0.0);
-  const double threat = where_they_may_be.dynamic_clearance(q);
-  if (!(threat < c.config.safe_distance_m)) return {false, std::move(d)};
+  const double threat = c.query(m.ahead, 0.0, 0.0).dynamic_clearance(q);
+  if (!(threat < c.config.safe_distance_m)) {
+    if (under_way && c.query(m.seen, kept, 0.0).is_motion_valid(q, m.evasion_target)) return keep_going();
+    return {false, std::move(d)};
+  }
   const std::optional<planning::PathPosition> position = c.arm_position(in);
   if (!position) return {false, std::move(d)};
   const planning::PathPosition here = *position;
   const double t_evade = c.clock();
-  const std::vector<Eigen::VectorXd> candidates = candidates_near(c, path, path.arc_length(here));
-  std::vector<std::pair<double, int>> ranked;
+  std::vector<Eigen::VectorXd> candidates = candidates_near(c, path, path.arc_length(here));
+  const ObstacleQuery where_they_are_now = c.query(m.seen, 0.0, 0.0);
+  for (Eigen::VectorXd& candidate : candidates) candidate = up_to_clearance_peak(where_they_are_now, q, candidate);
+  if (under_way) candidates.insert(candidates.begin(), m.evasion_target);
+  // Every candidate is judged by the clearance it is forecast to keep while the obstacles move on, against
+  // braking where the arm is: a step aside must do better than the stop it replaces, at its worst or in the end
+  // (where the obstacles stand still, both start from the clearance the arm has now), and never worse at its worst.
+  const double horizon = kEvasionHorizon;
+  const Forecast stop_forecast = forecast_clearance(c, m, in, q, 1.0, horizon);
+  struct Ranked {
+    double bucket;  // the lowest clearance, to kMinForecastGain
+    double last;
+    int index;
+  };
+  std::vector<Ranked> ranked;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
-    // The safe distance if it can be had; otherwise as far as possible from where the obstacles may be, on the
-    // way there as well as at the end (a target beyond the obstacle's path is no way out).
-    double clearance = where_they_may_be.dynamic_clearance(candidates[i]);
-    for (double f : c.evasion.probe_fractions) {
-      clearance = std::min(clearance, where_they_may_be.dynamic_clearance(q + f * (candidates[i] - q)));
+    if ((candidates[i] - q).cwiseAbs().maxCoeff() < kMinStepRad) continue;
+    if (c.checker.static_clearance(candidates[i]) < 0.0) continue;
+    Forecast f = forecast_clearance(c, m, in, candidates[i], c.config.evade_speed_scale, horizon);
+    if (under_way && i == 0) {  // hysteresis: keep the step under way
+      f.lowest += c.evasion.min_gain_m;
+      f.last += c.evasion.min_gain_m;
     }
-    if (clearance >= std::min(c.config.safe_distance_m, threat + c.evasion.min_gain_m)) {
-      ranked.emplace_back(-clearance, static_cast<int>(i));
-    }
-  }
-  if (ranked.empty()) {
-    // Nothing nearby gets clear of everywhere the obstacles may go: then away from where they are, gaining
-    // clearance at every probe of the way (better than waiting for them where they are heading).
-    const ObstacleQuery where_they_are_now = c.query(m.seen, 0.0, 0.0);
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-      double clearance = where_they_are_now.dynamic_clearance(candidates[i]);
-      for (double f : c.evasion.probe_fractions) {
-        clearance = std::min(clearance, where_they_are_now.dynamic_clearance(q + f * (candidates[i] - q)));
-      }
-      if (clearance >= distance + c.evasion.min_gain_m) ranked.emplace_back(-clearance, static_cast<int>(i));
+    const bool no_worse = f.lowest >= stop_forecast.lowest - kKeptTolerance;
+    const bool better =
+        f.lowest > stop_forecast.lowest + kMinForecastGain || f.last > stop_forecast.last + kMinForecastGain;
+    if (no_worse && better) {
+      ranked.push_back({std::floor(f.lowest / kMinForecastGain), f.last, static_cast<int>(i)});
     }
   }
-  std::sort(ranked.begin(), ranked.end());
-  // The motion itself is checked against the obstacles where they are now.
-  const ObstacleQuery where_they_are =
-      c.query(m.seen, distance - kClearanceSlack, c.static_requirement(c.checker.static_clearance(q)));
+  std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
+    return a.bucket != b.bucket ? a.bucket > b.bucket : a.last > b.last;
+  });
+  // The motion itself never closes in on where the obstacles are inside the safe distance, and keeps off the
+  // static scene.
+  const ObstacleQuery where_they_are = c.query(m.seen, kept, c.static_requirement(c.checker.static_clearance(q)));
   int chosen = -1;
-  double chosen_clearance = 0.0;
-  for (const auto& [negative_clearance, i] : ranked) {
-    const Eigen::VectorXd& candidate = candidates[static_cast<std::size_t>(i)];
-    if (c.checker.static_clearance(candidate) < 0.0) continue;
-    if (where_they_are.is_motion_valid(q, candidate)) {
-      chosen = i;
-      chosen_clearance = -negative_clearance;
+  for (const Ranked& r : ranked) {
+    if (where_they_are.is_motion_valid(q, candidates[static_cast<std::size_t>(r.index)])) {
+      chosen = r.index;
       break;
     }
   }
   d.times.replan_s += c.elapsed_since(t_evade);
   if (chosen < 0) return {false, std::move(d)};
+  if (under_way && chosen == 0) return keep_going();
   const Eigen::VectorXd& target = candidates[static_cast<std::size_t>(chosen)];
   std::vector<Eigen::VectorXd> waypoints = {q, target, q};
   const planning::JointPath rest = path.sub_path(here);
   waypoints.insert(waypoints.end(), rest.waypoints().begin() + 1, rest.waypoints().end());
   m.evasion_target = target;
-  m.evasion_clearance = std::min(c.config.safe_distance_m, chosen_clearance);
   d = issue(m, std::move(d), std::move(waypoints), Reason::kEvading);
   d.path_speed_scale = c.config.evade_speed_scale;
   return {true, std::move(d)};

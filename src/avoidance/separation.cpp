@@ -11,9 +11,13 @@
 namespace veer::avoidance::detail {
 namespace {
 
-// Unit tangent of the path at the arm's position, joint space.
-Eigen::VectorXd tangent_at(const planning::JointPath& path, const planning::PathPosition& here) {
-  const int i = std::clamp(here.segment, 0, std::max(0, path.segment_count() - 1));
+// Arc length (rad) before a corner from which the arm is taken to head along the next segment as well: it slows
+// into the corner and leaves it along the next one within a few control periods.
+constexpr double kCornerLookahead = 0.05;
+
+// Unit tangent of the path's segment i (clamped to the path's segments), joint space.
+Eigen::VectorXd tangent_of(const planning::JointPath& path, int segment) {
+  const int i = std::clamp(segment, 0, std::max(0, path.segment_count() - 1));
   if (path.segment_count() == 0) return Eigen::VectorXd::Zero(path.dimension());
   const Eigen::VectorXd d = path.waypoint(i + 1) - path.waypoint(i);
   const double n = d.norm();
@@ -55,17 +59,28 @@ SeparationLimit separation_limit(ControllerContext& c, const ControllerMemory& m
   const std::optional<planning::PathPosition> position = c.arm_position(in);
   if (!position) return limit;
   SeparationInputs& s = limit.inputs;
-  // The arm's motion at speed factor 1: along the path's tangent at the task's speed.
-  const Eigen::VectorXd u = tangent_at(*in.path, *position);
-  const double nominal = std::isfinite(in.nominal_path_speed) && in.nominal_path_speed >= 0.0
-                             ? in.nominal_path_speed
-                             : fastest_along(c.robot.chain, u);
-  c.qdot_nominal = u * nominal;
-  s.fastest_joint_speed = c.qdot_nominal.cwiseAbs().maxCoeff();
-  const double v_robot = collision::robot_approach_speed(
-      c.robot.chain, c.monitor.link_poses(), closest,
-      std::span<const double>(c.qdot_nominal.data(), static_cast<std::size_t>(c.qdot_nominal.size())));
-  s.robot_approach_mps = std::isfinite(v_robot) ? v_robot : s.fastest_joint_speed;  // unknown: the worst
+  // The arm's motion at speed factor 1: along the path's tangent at the task's speed, and near a corner along
+  // the next segment's too (the worse of the two counts: a step aside turns back there).
+  const planning::JointPath& path = *in.path;
+  const bool near_corner =
+      position->segment + 1 < path.segment_count() &&
+      path.arc_length_at_waypoint(position->segment + 1) - path.arc_length(*position) < kCornerLookahead;
+  s.robot_approach_mps = -std::numeric_limits<double>::infinity();
+  s.fastest_joint_speed = 0.0;
+  for (int segment = position->segment; segment <= position->segment + (near_corner ? 1 : 0); ++segment) {
+    const Eigen::VectorXd u = tangent_of(path, segment);
+    const double nominal = std::isfinite(in.nominal_path_speed) && in.nominal_path_speed >= 0.0
+                               ? in.nominal_path_speed
+                               : fastest_along(c.robot.chain, u);
+    c.qdot_nominal = u * nominal;
+    const double fastest = c.qdot_nominal.cwiseAbs().maxCoeff();
+    const double v_robot = collision::robot_approach_speed(
+        c.robot.chain, c.monitor.link_poses(), closest,
+        std::span<const double>(c.qdot_nominal.data(), static_cast<std::size_t>(c.qdot_nominal.size())));
+    s.fastest_joint_speed = std::max(s.fastest_joint_speed, fastest);
+    s.robot_approach_mps =
+        std::max(s.robot_approach_mps, std::isfinite(v_robot) ? v_robot : fastest);  // unknown: worst
+  }
   // The obstacle's speed toward the arm: tracked, or a person's when it is new.
   const auto index = static_cast<std::size_t>(closest.obstacle);
   const auto tracked = m.tracker.tracked();

@@ -44,6 +44,11 @@ planning::TrajectoryPoint ArmExecutor::state() const {
 
 void ArmExecutor::apply(const Decision& d, double t_apply) {
   advance_to(t_apply);  // the arm has moved on to the time the command acts
+  if (mode_ == Mode::kStopping && (d.action == Action::kFollow || d.action == Action::kScaleSpeed)) {
+    // Out of a stop: the path goes on from where the arm came to rest.
+    trajectory_ = braking_from_arm(t_apply);
+    plant_.set_braking(false);
+  }
   switch (d.action) {
     case Action::kFollow:
       if (mode_ != Mode::kNominal) {
@@ -77,10 +82,50 @@ void ArmExecutor::scale_speed(double f, double t_apply) {
 }
 
 void ArmExecutor::stop(double t_apply) {
-  if (mode_ == Mode::kStopping) return;
-  trajectory_ = trajectory_.retimed(t_apply, 0.0);
+  if (mode_ == Mode::kStopping && plant_.braking()) return;
+  trajectory_ = braking_from_arm(t_apply);
+  plant_.set_braking(true);
   mode_ = Mode::kStopping;
   ++counts_.stops;
+}
+
+// A stop acts on the arm as it is: it brakes from where the arm is on the path and how fast it moves along it.
+// The arm lags its reference (tracking error), so braking the reference instead would drive the arm on to where
+// the reference had got to: through a corner of a step aside, back towards what it stepped away from.
+planning::TimeParameterization ArmExecutor::braking_from_arm(double t) const {
+  const planning::JointPath& path = trajectory_.path();
+  const planning::PathState reference = trajectory_.path_state_at(t);
+  if (path.segment_count() == 0) return trajectory_.retimed(t, 0.0);
+  const planning::PathPosition at_reference = path.position_at(reference.s);
+  const Eigen::VectorXd& q = plant_.q();
+  // The point of the path nearest to the arm, at or behind the reference (the arm lags, it does not lead).
+  double best_s = reference.s;
+  double best_distance = (path.at(at_reference) - q).norm();
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(q.size());
+  for (int i = at_reference.segment; i >= 0 && i >= at_reference.segment - 2; --i) {
+    const Eigen::VectorXd a = path.waypoint(i);
+    const Eigen::VectorXd ab = path.waypoint(i + 1) - a;
+    const double length = path.segment_length(i);
+    if (!(length > 0.0)) continue;
+    double f = std::clamp((q - a).dot(ab) / (length * length), 0.0, 1.0);
+    const double s_i = path.arc_length_at_waypoint(i) + f * length;
+    if (s_i > reference.s) f = (reference.s - path.arc_length_at_waypoint(i)) / length;
+    const double distance = (a + f * ab - q).norm();
+    if (i == at_reference.segment || distance < best_distance) {
+      u = ab / length;
+    }
+    if (distance < best_distance) {
+      best_distance = distance;
+      best_s = path.arc_length_at_waypoint(i) + f * length;
+    }
+  }
+  double sdot = std::max(0.0, plant_.qdot().dot(u));
+  sdot = std::min(sdot, planning::TimeParameterization::max_start_speed(path, limits_, best_s));
+  try {
+    return planning::TimeParameterization(path, limits_, 0.0, t, {best_s, sdot});
+  } catch (const InputError&) {
+    return trajectory_.retimed(t, 0.0);  // the reference's own braking is always feasible
+  }
 }
 
 double ArmExecutor::nominal_path_speed() const {
@@ -132,6 +177,7 @@ bool ArmExecutor::take_path(const Decision& d, double t_apply) {
   } catch (const InputError&) {
     return false;
   }
+  plant_.set_braking(false);
   mode_ = Mode::kNominal;
   factor_ = 1.0;
   ++counts_.replans;

@@ -53,6 +53,7 @@ class ArmExecutor {
 
   void scale_speed(double factor, double t_apply);
   void stop(double t_apply);
+  [[nodiscard]] planning::TimeParameterization braking_from_arm(double t) const;
   bool take_path(const Decision& decision, double t_apply);
 
   const robot::KinematicChain& chain_;

@@ -66,7 +66,8 @@ void JointPlant::substep(const planning::TrajectoryPoint& r, double h) {
     // must be slower than that or it overshoots.
     const double omega = std::min(40.0, 0.5 * j_max / a_max);
     const double feed_forward = tau > 0.0 ? 0.0 : r.qddot[j];
-    double a_wanted = feed_forward + 2.0 * omega * (v_ref[j] - v_[j]) + omega * omega * (q_ref[j] - q_[j]);
+    double a_wanted = braking_ ? -2.0 * omega * v_[j]
+                               : feed_forward + 2.0 * omega * (v_ref[j] - v_[j]) + omega * omega * (q_ref[j] - q_[j]);
     // Room left below the velocity limit for an acceleration that the jerk limit can still take back to 0.
     const double up = v_max - v_[j];
     const double down = v_max + v_[j];
@@ -81,7 +82,7 @@ void JointPlant::substep(const planning::TrajectoryPoint& r, double h) {
     v_[j] = std::clamp(v_[j], -v_max, v_max);
     max_jerk_ = std::max(max_jerk_, std::abs(jerk));
     max_acceleration_ = std::max(max_acceleration_, std::abs(a_[j]));
-    max_tracking_error_ = std::max(max_tracking_error_, std::abs(r.q[j] - q_[j]));
+    if (!braking_) max_tracking_error_ = std::max(max_tracking_error_, std::abs(r.q[j] - q_[j]));
   }
 }
 

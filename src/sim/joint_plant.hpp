@@ -24,6 +24,11 @@ class JointPlant {
   /// Advances the arm from time t to t + dt (s, dt >= 0) tracking `reference`.
   void advance(const planning::TimeParameterization& reference, double t, double dt);
 
+  /// A protective stop: every joint brakes its own velocity to rest within the limits and holds where it comes
+  /// to rest, whatever the reference does (false: track the reference again).
+  void set_braking(bool braking) { braking_ = braking; }
+  [[nodiscard]] bool braking() const { return braking_; }
+
   [[nodiscard]] const Eigen::VectorXd& q() const { return q_; }
   [[nodiscard]] const Eigen::VectorXd& qdot() const { return v_; }
   [[nodiscard]] const Eigen::VectorXd& qddot() const { return a_; }
@@ -43,6 +48,7 @@ class JointPlant {
   PlantLimits limits_;
   Eigen::VectorXd q_, v_, a_;
   Eigen::VectorXd lagged_q_, lagged_v_;  // the reference after the servo lag
+  bool braking_{false};
   bool lag_started_{false};
   double max_acceleration_{0.0};
   double max_jerk_{0.0};

@@ -37,9 +37,9 @@ TEST(ArmExecutor, TheArmTracksItsCommandWithinThePlantLimits) {
   const Scenario s = crossing();
   ArmExecutor arm = executor_for(s);
   const PlantLimits limits = plant_limits(s);
-  arm.apply(with_action(Action::kStop, 0.0), 0.8);  // a stop at full speed: the arm brakes
+  const double end = arm.trajectory().end_time();
   double worst_error = 0.0;
-  for (double t = 0.01; t < 3.0; t += 0.01) {
+  for (double t = 0.01; t < end + 1.0; t += 0.01) {
     arm.advance_to(t);
     const planning::TrajectoryPoint p = arm.state();
     for (Eigen::Index j = 0; j < p.q.size(); ++j) {
@@ -49,9 +49,43 @@ TEST(ArmExecutor, TheArmTracksItsCommandWithinThePlantLimits) {
     worst_error = std::max(worst_error, (p.q - arm.trajectory().state_at(t).q).cwiseAbs().maxCoeff());
   }
   EXPECT_LE(arm.plant().max_abs_jerk(), limits.max_jerk.maxCoeff() + 1e-9);
-  EXPECT_GT(worst_error, 0.0);   // a real arm lags its command
-  EXPECT_LT(worst_error, 0.05);  // by little
-  EXPECT_LT((arm.state().q - arm.trajectory().state_at(3.0).q).cwiseAbs().maxCoeff(), 1e-4);  // and settles on it
+  EXPECT_GT(worst_error, 0.0);                                        // a real arm lags its command
+  EXPECT_LT(worst_error, 0.05);                                       // by little
+  EXPECT_LT((arm.state().q - s.goal()).cwiseAbs().maxCoeff(), 1e-4);  // and settles on the goal
+}
+
+TEST(ArmExecutor, AStopBrakesTheArmItselfAndHoldsWhereItComesToRest) {
+  const Scenario s = crossing();
+  ArmExecutor arm = executor_for(s);
+  const PlantLimits limits = plant_limits(s);
+  arm.advance_to(0.8);
+  const Eigen::VectorXd moving = arm.state().qdot;
+  const Eigen::VectorXd at_stop = arm.state().q;
+  ASSERT_GT(moving.cwiseAbs().maxCoeff(), 0.1) << "the stop must come at speed";
+  arm.apply(with_action(Action::kStop, 0.0), 0.8);
+  for (double t = 0.81; t < 2.5; t += 0.01) {
+    arm.advance_to(t);
+    const planning::TrajectoryPoint p = arm.state();
+    for (Eigen::Index j = 0; j < p.q.size(); ++j) {
+      ASSERT_LE(std::abs(p.qddot[j]), limits.max_acceleration[j] + 1e-9) << "t " << t;
+      // Braking never reverses a joint.
+      ASSERT_GE(p.qdot[j] * moving[j], -1e-9) << "t " << t << " joint " << j;
+    }
+  }
+  EXPECT_LE(arm.plant().max_abs_jerk(), limits.max_jerk.maxCoeff() + 1e-9);
+  const Eigen::VectorXd rest = arm.state().q;
+  EXPECT_LT(arm.state().qdot.cwiseAbs().maxCoeff(), 1e-6);
+  arm.advance_to(3.5);
+  EXPECT_LT((arm.state().q - rest).cwiseAbs().maxCoeff(), 1e-6);  // it holds there
+  // Each joint comes to rest on in the direction it moved, no farther than braking at the deceleration limit
+  // takes it once the jerk limit has built the deceleration up (a closed form).
+  for (Eigen::Index j = 0; j < rest.size(); ++j) {
+    const double v = moving[j];
+    const double a = limits.max_acceleration[j];
+    const double ramp = a / limits.max_jerk[j];
+    EXPECT_GE((rest[j] - at_stop[j]) * v, -1e-9) << "joint " << j;
+    EXPECT_LE(std::abs(rest[j] - at_stop[j]), v * v / (2.0 * a) + std::abs(v) * ramp + 1e-6) << "joint " << j;
+  }
 }
 
 TEST(ArmExecutor, FollowsTheScenarioPathUntilADecisionChangesIt) {
@@ -67,20 +101,26 @@ TEST(ArmExecutor, FollowsTheScenarioPathUntilADecisionChangesIt) {
   EXPECT_EQ(arm.counts().stops + arm.counts().slowdowns + arm.counts().replans, 0);
 }
 
-TEST(ArmExecutor, StopBrakesAsTheRetimedPathAndCountsOnce) {
+TEST(ArmExecutor, StopBrakesFromWhereTheArmIsAndCountsOnce) {
   const Scenario s = crossing();
   ArmExecutor arm = executor_for(s);
   arm.apply(with_action(Action::kStop, 0.0), 0.5);
   arm.apply(with_action(Action::kStop, 0.0), 0.6);  // already stopping
   EXPECT_TRUE(arm.stopping());
   EXPECT_EQ(arm.counts().stops, 1);
+  // The command brakes along the path from where the arm is (a little behind the reference it lagged).
   const planning::TimeParameterization stop = undisturbed(s).retimed(0.5, 0.0);
-  EXPECT_EQ(arm.trajectory().state_at(stop.end_time() + 1.0).q, stop.state_at(stop.end_time()).q);
+  const double rest_time = stop.end_time() + 1.0;
+  arm.advance_to(rest_time);
+  EXPECT_LT((arm.trajectory().state_at(rest_time).q - stop.state_at(stop.end_time()).q).cwiseAbs().maxCoeff(), 0.05);
+  EXPECT_LT((arm.state().q - arm.trajectory().state_at(rest_time).q).cwiseAbs().maxCoeff(), 0.05);
   // Follow resumes from where the arm rests, at the scenario's speed: it reaches the goal.
-  arm.apply(Decision(), stop.end_time());
+  arm.apply(Decision(), rest_time);
   EXPECT_FALSE(arm.stopping());
   EXPECT_TRUE(arm.trajectory().reaches_goal());
   EXPECT_LT((arm.trajectory().state_at(arm.trajectory().end_time()).q - s.goal()).cwiseAbs().maxCoeff(), 1e-12);
+  arm.advance_to(arm.trajectory().end_time() + 1.0);
+  EXPECT_LT((arm.state().q - s.goal()).cwiseAbs().maxCoeff(), 1e-4);
 }
 
 TEST(ArmExecutor, CountsASlowdownOnlyWhenTheSpeedDrops) {

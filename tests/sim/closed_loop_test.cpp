@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "joint_plant.hpp"
 #include "support/test_data.hpp"
 #include "veer/io/scenario_file.hpp"
 #include "veer/sim/follow_path_policy.hpp"
@@ -89,18 +90,22 @@ class StopAt final : public Policy {
   bool stopped_{false};
 };
 
-// Where the arm comes to rest when it brakes at t_apply on the undisturbed path (independent of the loop).
+// Where the arm comes to rest when it brakes at t_apply on the undisturbed path (independent of the loop): the
+// plant tracks the scenario's motion until then and brakes itself from there.
 Eigen::VectorXd rest_after_stop(const Scenario& s, double t_apply) {
   const planning::JointMotionLimits limits{
       Eigen::Map<const Eigen::VectorXd>(s.robot.chain.velocity_limits().data(), s.robot.chain.dof()),
       plant_limits(s).max_acceleration};
   const planning::TimeParameterization tp(planning::JointPath(s.waypoints), limits, s.speed_scale);
-  const planning::TimeParameterization stop = tp.retimed(t_apply, 0.0);
-  return stop.state_at(stop.end_time()).q;
+  JointPlant plant(plant_limits(s), s.waypoints.front());
+  plant.advance(tp, 0.0, t_apply);
+  plant.set_braking(true);
+  plant.advance(tp, t_apply, 3.0);
+  return plant.q();
 }
 
 TEST(ClosedLoop, ExecutesAStopDecisionAtTheFrameItAnswers) {
-  // The arm tracks its command and settles where the command comes to rest (within the plant's settling).
+  // The arm tracks its command until the stop acts, then brakes itself to rest (within the plant's settling).
   constexpr double kSettled = 1e-5;
   Scenario s = crossing(2.0);
   s.latency = {0.0, 0.0};
