@@ -1,6 +1,8 @@
-# A box (a tote) appears on the table in the arm's path mid-motion and stays: go around it.
+# A box (a tote) is put on the table in the arm's path mid-motion and stays: go around it. It is lowered from half
+# a metre above at 1 m/s, as a person puts a tote down (it used to appear out of nothing, falling 2 m in 50 ms,
+# 4 cm from the moving wrist: no arm with a 4 rad/s^2 limit stops in that distance, and no person moves so).
 name: static-intrusion
-description: "a tote is put on the table in the path at 1.0 s and stays"
+description: "a tote is lowered onto the table in the path at 1 m/s, lands at 0.95 s and stays"
 robot: baxter_left
 start: [-0.75, -0.2, 0.0, 0.6, 0.0, 1.1, 0.0]
 goal:  [0.55, -0.2, 0.0, 0.6, 0.0, 1.1, 0.0]
@@ -16,8 +18,8 @@ obstacles:
   - name: tote
     box: {size: [0.3, 0.3, 0.26], position: [0.63, 0.825, -0.05]}
     motion:
-      - {t: 0, offset: [0, 0, 2]}
-      - {t: 0.9, offset: [0, 0, 2]}
+      - {t: 0, offset: [0, 0, 0.5]}
+      - {t: 0.45, offset: [0, 0, 0.5]}
       - {t: 0.95, offset: [0, 0, 0]}
 safe_distance: 0.10
 duration: 12

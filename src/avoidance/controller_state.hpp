@@ -45,6 +45,17 @@ struct ControllerContext {
   [[nodiscard]] double static_requirement(double nearest_end) const {
     return std::max(0.0, std::min(config.static_clearance_m, nearest_end - kStaticSlack));
   }
+  /// The clearance (m) monitoring lets the arm close in to at any speed: the safe distance, plus, under speed and
+  /// separation monitoring, its intrusion distance C (kept on top of the safe distance while the arm closes in).
+  [[nodiscard]] double followable_clearance() const {
+    return config.safe_distance_m + (config.ssm ? config.intrusion_distance_m : 0.0);
+  }
+  /// The clearance (m) the path ahead and a re-planned path must keep: followable_clearance() and, under
+  /// monitoring, the check's hysteresis and slack, so that a path that passes the check is one monitoring lets the
+  /// arm follow (a path planned at the safe distance alone would be one it refuses to follow: stuck).
+  [[nodiscard]] double path_clearance() const {
+    return followable_clearance() + (config.ssm ? kCheckHysteresis + kClearanceSlack : 0.0);
+  }
   /// The checker's questions against `obstacles` at these clearances (margin, octree and sample cap from the
   /// settings).
   [[nodiscard]] ObstacleQuery query(const perception::ObstacleSet* obstacles, double dynamic_clearance_m,

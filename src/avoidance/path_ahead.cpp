@@ -12,9 +12,10 @@ namespace veer::avoidance::detail {
 namespace {
 
 // The local goal's search settings (from the validated controller settings, so the search cannot throw).
-planning::LocalGoalOptions local_goal_options(const ControllerConfig& config) {
+planning::LocalGoalOptions local_goal_options(const ControllerContext& c) {
+  const ControllerConfig& config = c.config;
   planning::LocalGoalOptions o;
-  o.safe_distance_m = config.safe_distance_m;
+  o.safe_distance_m = c.followable_clearance();
   o.margin_m = config.local_goal_margin_m;
   o.resolution = config.local_goal_resolution;
   o.max_samples = 4096;
@@ -38,7 +39,7 @@ Decision replan(ControllerContext& c, ControllerMemory& m, const ControllerInput
   };
   VEER_ASSERT(path.contains(hit.collision), "the path check reports positions on its path");
   const planning::LocalGoal goal =
-      planning::find_local_goal(path, hit.collision, clearance, local_goal_options(c.config), safe_step);
+      planning::find_local_goal(path, hit.collision, clearance, local_goal_options(c), safe_step);
   d.times.local_goal_s = c.elapsed_since(t_goal);
   if (goal.status != planning::LocalGoalStatus::kFound && goal.status != planning::LocalGoalStatus::kGoal) {
     return stop(std::move(d), Reason::kLocalGoalBlocked);
@@ -90,8 +91,8 @@ Decision check_path_ahead(ControllerContext& c, ControllerMemory& m, const Contr
   const std::optional<planning::PathPosition> position = c.arm_position(in);
   if (!position) return stop(std::move(d), Reason::kInvalidState);
   const planning::PathPosition here = *position;
-  // Stage 2: the rest of the path, at the safe distance, or at what the arm has now when it is closer.
-  const double required = std::clamp(distance - kClearanceSlack, config.stop_distance_m, config.safe_distance_m);
+  // Stage 2: the rest of the path, at the path clearance, or at what the arm has now when it is closer.
+  const double required = std::clamp(distance - kClearanceSlack, config.stop_distance_m, c.path_clearance());
   collision::PathCheckOptions options;
   options.required_clearance_m =
       std::max(config.stop_distance_m, required - kCheckHysteresis) + config.obstacle_margin_m;

@@ -31,7 +31,7 @@ Decision rejoin(ControllerContext& c, ControllerMemory& m, const ControllerInput
   if (path.waypoint_count() - next < 2) return d;
   const double t_rejoin = c.clock();
   const ObstacleQuery free_way =
-      c.query(m.ahead, std::clamp(distance - kClearanceSlack, c.config.stop_distance_m, c.config.safe_distance_m),
+      c.query(m.ahead, std::clamp(distance - kClearanceSlack, c.config.stop_distance_m, c.path_clearance()),
               c.static_requirement(c.checker.static_clearance(c.q)));
   int target = -1;
   for (int k = path.waypoint_count() - 1; k > next && k >= path.waypoint_count() - 3; --k) {
