@@ -18,16 +18,16 @@ target_precompile_headers(veer_test_pch PRIVATE
   <algorithm> <array> <cmath> <cstdint> <filesystem> <fstream> <functional> <limits> <memory> <numbers>
   <optional> <random> <set> <span> <string> <vector>)
 
-# veer_add_test(NAME SOURCES file... DEPS target...): one GoogleTest program, its cases in CTest.
+# veer_add_test(NAME SOURCES file... DEPS target... [LABELS label...]): one GoogleTest program, its cases in CTest.
 function(veer_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
   veer_add_executable(${name} SOURCES ${ARG_SOURCES} DEPS ${ARG_DEPS} veer_test_support GTest::gtest_main GTest::gmock)
   # The test code itself at -O1 in the optimised build (it compiles in half the time of -O3); the library
   # under test keeps its own flags.
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   target_precompile_headers(${name} REUSE_FROM veer_test_pch)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "VEER_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+                       PROPERTIES ENVIRONMENT "VEER_SOURCE_DIR=${PROJECT_SOURCE_DIR}" LABELS "${ARG_LABELS}")
 endfunction()
 
 # veer_add_cli_test(NAME ARGS a... [EXIT code] [OUTPUT regex]): runs the veer tool and checks

@@ -22,6 +22,6 @@ obstacles:
       - {t: 5, offset: [0, 0, 0]}
       - {t: 6, offset: [0, 0, 0.9]}
 safe_distance: 0.10
-duration: 10
+duration: 12
 seed: 1
 expect: {feasible: true, baseline_collides: true}

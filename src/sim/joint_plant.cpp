@@ -37,6 +37,15 @@ JointPlant::JointPlant(PlantLimits limits, const Eigen::VectorXd& q0)
     throw InputError("joint plant: tracking_time_constant must be >= 0 and finite");
   }
   if (!q0.allFinite()) throw InputError("joint plant: the start configuration is not finite");
+  const Eigen::Index n = q0.size();
+  const bool none = limits_.lower_position.size() == 0 && limits_.upper_position.size() == 0;
+  if (!none) {
+    if (limits_.lower_position.size() != n || limits_.upper_position.size() != n || limits_.lower_position.hasNaN() ||
+        limits_.upper_position.hasNaN() || (limits_.lower_position.array() > limits_.upper_position.array()).any()) {
+      throw InputError("joint plant: position limits must be one lower <= upper pair per joint");
+    }
+    has_position_limits_ = true;
+  }
 }
 
 void JointPlant::advance(const planning::TimeParameterization& reference, double t, double dt) {
@@ -68,12 +77,26 @@ void JointPlant::substep(const planning::TrajectoryPoint& r, double h) {
     const double feed_forward = tau > 0.0 ? 0.0 : r.qddot[j];
     double a_wanted = braking_ ? -2.0 * omega * v_[j]
                                : feed_forward + 2.0 * omega * (v_ref[j] - v_[j]) + omega * omega * (q_ref[j] - q_[j]);
+    // The speed from which the joint can still stop before its position limit, braking at the acceleration limit
+    // once the jerk limit has turned a full acceleration into a full deceleration: the soft limit of the arm's own
+    // controller.
+    double v_up = v_max;
+    double v_down = v_max;
+    if (has_position_limits_) {
+      const double ramp = 2.0 * a_max / j_max;
+      const auto stoppable = [&](double room) {
+        return std::max(0.0, std::sqrt(a_max * a_max * ramp * ramp + 2.0 * a_max * std::max(0.0, room)) - a_max * ramp);
+      };
+      v_up = std::min(v_up, stoppable(limits_.upper_position[j] - q_[j]));
+      v_down = std::min(v_down, stoppable(q_[j] - limits_.lower_position[j]));
+    }
     // Room left below the velocity limit for an acceleration that the jerk limit can still take back to 0.
-    const double up = v_max - v_[j];
-    const double down = v_max + v_[j];
+    const double up = v_up - v_[j];
+    const double down = v_down + v_[j];
     const double a_up = up > 0.0 ? std::sqrt(2.0 * j_max * up) : -std::sqrt(2.0 * j_max * -up);
     const double a_down = down > 0.0 ? -std::sqrt(2.0 * j_max * down) : std::sqrt(2.0 * j_max * -down);
-    a_wanted = std::clamp(a_wanted, std::max(-a_max, a_down), std::min(a_max, a_up));
+    const double a_low = std::min(a_max, std::max(-a_max, a_down));
+    a_wanted = std::clamp(a_wanted, a_low, std::max(a_low, std::min(a_max, a_up)));
     const double jerk = std::clamp((a_wanted - a_[j]) / h, -j_max, j_max);
     // Exact integration under constant jerk over the sub-step.
     q_[j] += v_[j] * h + 0.5 * a_[j] * h * h + jerk * h * h * h / 6.0;

@@ -49,6 +49,7 @@ class JointPlant {
   Eigen::VectorXd q_, v_, a_;
   Eigen::VectorXd lagged_q_, lagged_v_;  // the reference after the servo lag
   bool braking_{false};
+  bool has_position_limits_{false};
   bool lag_started_{false};
   double max_acceleration_{0.0};
   double max_jerk_{0.0};

@@ -28,6 +28,10 @@ PlantLimits plant_limits(const Scenario& s) {
       s.max_acceleration.size() == dof ? s.max_acceleration : Eigen::VectorXd::Constant(dof, kDefaultMaxAcceleration);
   limits.max_jerk = s.max_jerk.size() == dof ? s.max_jerk : Eigen::VectorXd::Constant(dof, kDefaultMaxJerk);
   limits.tracking_time_constant_s = s.tracking_time_constant_s;
+  const std::span<const double> lower = s.robot.chain.lower_limits();
+  const std::span<const double> upper = s.robot.chain.upper_limits();
+  limits.lower_position = Eigen::Map<const Eigen::VectorXd>(lower.data(), static_cast<Eigen::Index>(lower.size()));
+  limits.upper_position = Eigen::Map<const Eigen::VectorXd>(upper.data(), static_cast<Eigen::Index>(upper.size()));
   return limits;
 }
 

@@ -21,3 +21,10 @@ veer_add_test(sim_closed_loop_test
   DEPS veer::io veer::sim)
 # The closed loop's stages are private to the layer (src/sim), tested through their headers.
 target_include_directories(sim_closed_loop_test PRIVATE ${PROJECT_SOURCE_DIR}/src/sim)
+
+# The scenario suite run in closed loop at the cameras' full resolution, one case per scenario (about 3 s each in
+# the optimised build): label `suite`, which the sanitizer pass leaves out (CMakePresets.json, README).
+veer_add_test(sim_suite_test
+  SOURCES suite_outcome_test.cpp
+  DEPS veer::io veer::sim
+  LABELS suite)

@@ -1,0 +1,61 @@
+// The scenario suite as a test: every scenario in data/scenarios run in closed loop with the avoidance controller
+// (the honest defaults: plant limits, latencies, the scenario's camera at its full resolution), judged by ground
+// truth. The promise: no contact, never closing in on an obstacle inside the safe distance, every feasible goal
+// reached, and the executed motion within the plant's limits.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "support/test_data.hpp"
+#include "veer/io/scenario_file.hpp"
+#include "veer/sim/closed_loop.hpp"
+#include "veer/sim/plant_limits.hpp"
+#include "veer/sim/policy.hpp"
+
+namespace veer::sim {
+namespace {
+
+std::vector<std::string> suite_files() {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(test::source_file("data/scenarios"))) {
+    if (e.path().extension() == ".yaml") files.push_back(e.path().filename().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+class SuiteOutcome : public testing::TestWithParam<std::string> {};
+
+TEST_P(SuiteOutcome, AvoidanceKeepsItsPromiseByGroundTruth) {
+  const std::filesystem::path file = test::source_file("data/scenarios/" + GetParam());
+  const Scenario s = io::read_scenario_file(file);
+  const PolicyInfo* avoid = default_policy();
+  ASSERT_NE(avoid, nullptr);
+  RunOptions options;
+  options.record_replay = false;
+  const Report r = run_closed_loop(s, *avoid, options).report;
+  EXPECT_FALSE(r.collided) << file << ": first contact at " << r.first_collision_s << " s";
+  EXPECT_EQ(r.time_approaching_below_safe_s, 0.0) << file << ": the arm closed in inside the safe distance";
+  if (s.expect.feasible) {
+    EXPECT_TRUE(r.reached_goal) << file << ": a feasible goal was not reached";
+  }
+  const PlantLimits limits = plant_limits(s);
+  EXPECT_LE(r.max_joint_acceleration_rad_s2, limits.max_acceleration.maxCoeff() + 1e-9) << file;
+  EXPECT_LE(r.max_joint_jerk_rad_s3, limits.max_jerk.maxCoeff() + 1e-9) << file;
+  EXPECT_EQ(r.rejected_decisions, 0) << file << ": the controller issued a path the arm could not take";
+}
+
+std::string test_name(const testing::TestParamInfo<std::string>& info) {
+  std::string name = std::filesystem::path(info.param).stem().string();
+  std::replace_if(
+      name.begin(), name.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); }, '_');
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, SuiteOutcome, testing::ValuesIn(suite_files()), test_name);
+
+}  // namespace
+}  // namespace veer::sim
