@@ -142,9 +142,18 @@ std::vector<Case> make_suite(int boxes, int count) {
   return suite;
 }
 
-void report(benchmark::State& state, std::vector<double>& times, std::size_t solved, std::size_t in_budget) {
+// Checks made by one side, summed over its cases: the work the checkers did.
+struct CheckCount {
+  std::size_t states{0};
+  std::size_t motions{0};
+};
+
+void report(benchmark::State& state, std::vector<double>& times, std::size_t solved, std::size_t in_budget,
+            const CheckCount& checks) {
   std::sort(times.begin(), times.end());
   const auto n = static_cast<double>(times.size());
+  state.counters["state_checks"] = n > 0 ? static_cast<double>(checks.states) / n : 0.0;
+  state.counters["motion_checks"] = n > 0 ? static_cast<double>(checks.motions) / n : 0.0;
   state.counters["median_ms"] = times.empty() ? 0.0 : 1e3 * times[times.size() / 2];
   state.counters["p95_ms"] = times.empty() ? 0.0 : 1e3 * times[times.size() * 95 / 100];
   state.counters["worst_ms"] = times.empty() ? 0.0 : 1e3 * times.back();
@@ -155,6 +164,7 @@ void report(benchmark::State& state, std::vector<double>& times, std::size_t sol
 void BM_ReplanVeer(benchmark::State& state, int boxes) {
   const std::vector<Case> suite = make_suite(boxes, 50);
   LocalPlanner planner(bounds());
+  CheckCount checks;
   std::vector<double> times;
   std::size_t solved = 0, in_budget = 0, i = 0;
   for (auto _ : state) {
@@ -165,13 +175,15 @@ void BM_ReplanVeer(benchmark::State& state, int boxes) {
     const PlanResult r = planner.plan(c.global.front(), goal.q, c.world, c.world, static_cast<std::uint32_t>(i + 1));
     bool ok = r.status == PlanStatus::kSolved;
     if (ok) benchmark::DoNotOptimize(c.global.splice(from, goal.position, *r.path).length());
+    checks.states += r.state_checks;
+    checks.motions += r.motion_checks;
     const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
     times.push_back(dt);
     solved += ok;
     in_budget += ok && dt <= kBudget;
     ++i;
   }
-  report(state, times, solved, in_budget);
+  report(state, times, solved, in_budget, checks);
 }
 
 // Plain OMPL as a user would write it: SimpleSetup, RRTConnect, OMPL's discrete motion validator
@@ -181,6 +193,7 @@ void BM_ReplanOmplSimpleSetup(benchmark::State& state, int boxes) {
   namespace og = ompl::geometric;
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   const std::vector<Case> suite = make_suite(boxes, 50);
+  CheckCount checks;
   std::vector<double> times;
   std::size_t solved = 0, in_budget = 0, i = 0;
   for (auto _ : state) {
@@ -194,6 +207,7 @@ void BM_ReplanOmplSimpleSetup(benchmark::State& state, int boxes) {
     space->setBounds(rb);
     og::SimpleSetup ss(space);
     ss.setStateValidityChecker([&](const ob::State* s) {
+      ++checks.states;
       return c.world.is_valid(
           Eigen::Map<const Eigen::VectorXd>(s->as<ob::RealVectorStateSpace::StateType>()->values, kJoints));
     });
@@ -211,13 +225,15 @@ void BM_ReplanOmplSimpleSetup(benchmark::State& state, int boxes) {
       if (left > 0) ss.simplifySolution(left);
       benchmark::DoNotOptimize(ss.getSolutionPath().length());
     }
+    const auto& validator = *ss.getSpaceInformation()->getMotionValidator();
+    checks.motions += validator.getValidMotionCount() + validator.getInvalidMotionCount();
     const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
     times.push_back(dt);
     solved += ok;
     in_budget += ok && dt <= kBudget;
     ++i;
   }
-  report(state, times, solved, in_budget);
+  report(state, times, solved, in_budget, checks);
 }
 
 // OMPL doing the same work as veer's side: its SimpleSetup built once per case outside the timed region (as veer's
@@ -255,6 +271,7 @@ void BM_ReplanOmplSameWork(benchmark::State& state, int boxes) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   const std::vector<Case> suite = make_suite(boxes, 50);
   const unsigned shortcuts = static_cast<unsigned>(PlannerOptions{}.shortcut_attempts);
+  CheckCount checks;
   std::vector<std::unique_ptr<og::SimpleSetup>> setups;
   for (const Case& c : suite) {
     auto space = std::make_shared<ob::RealVectorStateSpace>(kJoints);
@@ -264,7 +281,8 @@ void BM_ReplanOmplSameWork(benchmark::State& state, int boxes) {
     space->setBounds(rb);
     auto ss = std::make_unique<og::SimpleSetup>(space);
     const test::BoxWorld* world = &c.world;
-    ss->setStateValidityChecker([world](const ob::State* s) {
+    ss->setStateValidityChecker([world, &checks](const ob::State* s) {
+      ++checks.states;
       return world->is_valid(
           Eigen::Map<const Eigen::VectorXd>(s->as<ob::RealVectorStateSpace::StateType>()->values, kJoints));
     });
@@ -288,6 +306,8 @@ void BM_ReplanOmplSameWork(benchmark::State& state, int boxes) {
       target[j] = goal.q(j);
     }
     ss.setStartAndGoalStates(start, target);
+    const auto& validator = *ss.getSpaceInformation()->getMotionValidator();
+    const unsigned motions_before = validator.getValidMotionCount() + validator.getInvalidMotionCount();
     const ob::PlannerStatus st = ss.solve(kBudget);
     const bool ok = st == ob::PlannerStatus::EXACT_SOLUTION;
     if (ok) {
@@ -295,13 +315,14 @@ void BM_ReplanOmplSameWork(benchmark::State& state, int boxes) {
       ss.getPathSimplifier()->shortcutPath(path, shortcuts);
       benchmark::DoNotOptimize(path.length());
     }
+    checks.motions += validator.getValidMotionCount() + validator.getInvalidMotionCount() - motions_before;
     const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
     times.push_back(dt);
     solved += ok;
     in_budget += ok && dt <= kBudget;
     ++i;
   }
-  report(state, times, solved, in_budget);
+  report(state, times, solved, in_budget, checks);
 }
 
 }  // namespace
