@@ -113,6 +113,7 @@ class SeededSampler final : public ob::StateSampler {
       : ob::StateSampler(space), bounds_(bounds), samples_(samples) {
     rng_.setLocalSeed(seed);
   }
+  void reseed(std::uint32_t seed) { rng_.setLocalSeed(seed); }
   void sampleUniform(ob::State* state) override {
     ++*samples_;
     double* v = values(state);
@@ -178,14 +179,47 @@ void check_options(const PlannerOptions& o) {
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
+// Where arc length s falls on the path with cumulative lengths `cum`, as JointPath::position_at
+// finds it: the segment whose end lies beyond s, or the end of the last segment of non-zero length.
+PathPosition position_on(const std::vector<double>& cum, double s) {
+  const int last = static_cast<int>(cum.size()) - 2;
+  if (s >= cum.back()) {
+    int k = last;
+    while (k > 0 && cum[k + 1] - cum[k] == 0.0) --k;
+    return cum.back() == 0.0 ? PathPosition{last, 1.0} : PathPosition{k, 1.0};
+  }
+  s = std::max(s, 0.0);
+  const auto it = std::upper_bound(cum.begin() + 1, cum.end(), s);
+  const int k = static_cast<int>(it - cum.begin()) - 1;
+  return PathPosition{k, std::clamp((s - cum[k]) / (cum[k + 1] - cum[k]), 0.0, 1.0)};
+}
+
+// The configuration at `p` on waypoints `w`, as JointPath::at computes it, written into `q`.
+void point_on(const std::vector<Eigen::VectorXd>& w, const PathPosition& p, Eigen::VectorXd& q) {
+  if (p.t == 0.0) {
+    q = w[p.segment];
+  } else if (p.t == 1.0) {
+    q = w[p.segment + 1];
+  } else {
+    q.noalias() = w[p.segment] + p.t * (w[p.segment + 1] - w[p.segment]);
+  }
+}
+
+void cumulative_lengths(const std::vector<Eigen::VectorXd>& w, std::vector<double>& cum) {
+  cum.resize(w.size());
+  cum[0] = 0.0;
+  for (std::size_t i = 1; i < w.size(); ++i) cum[i] = cum[i - 1] + (w[i] - w[i - 1]).norm();
+}
+
 // Random shortcutting (Geraerts and Overmars, "Creating high-quality paths for motion planning",
 // IJRR 2007): first drop each interior waypoint whose neighbours see each other, then join two
 // random points of the path by a straight motion wherever the motion checker accepts it. Every new
 // edge is checked by the caller's motion checker, so the result is as safe as the planner's path;
 // every accepted change shortens the path (triangle inequality). Ends keep their exact values.
-// Bounded by the waypoints and `attempts`, and by `deadline` when there is one.
-std::vector<Eigen::VectorXd> shortcut(std::vector<Eigen::VectorXd> w, const MotionChecker& motions, CallContext& call,
-                                      int attempts, std::optional<Clock::time_point> deadline) {
+// Bounded by the waypoints and `attempts`, and by `deadline` when there is one. The path's
+// cumulative lengths are kept up to date in place rather than rebuilt per attempt.
+void shortcut(std::vector<Eigen::VectorXd>& w, const MotionChecker& motions, CallContext& call, int attempts,
+              std::optional<Clock::time_point> deadline) {
   const auto in_time = [&deadline] { return !deadline || Clock::now() < *deadline; };
   for (std::size_t i = 1; i + 1 < w.size() && in_time();) {
     ++call.motion_checks;
@@ -197,25 +231,31 @@ std::vector<Eigen::VectorXd> shortcut(std::vector<Eigen::VectorXd> w, const Moti
   }
   std::mt19937_64 rng(stream_seed(call.seed, 0));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<double> cum;
+  cumulative_lengths(w, cum);
+  Eigen::VectorXd q_a(w.front().size());
+  Eigen::VectorXd q_b(w.front().size());
   for (int k = 0; k < attempts && w.size() > 2 && in_time(); ++k) {
-    const JointPath path(w);
-    double s_a = unit(rng) * path.length();
-    double s_b = unit(rng) * path.length();
+    double s_a = unit(rng) * cum.back();
+    double s_b = unit(rng) * cum.back();
     if (s_a > s_b) std::swap(s_a, s_b);
-    const PathPosition a = path.position_at(s_a);
-    const PathPosition b = path.position_at(s_b);
+    const PathPosition a = position_on(cum, s_a);
+    const PathPosition b = position_on(cum, s_b);
     if (b.segment <= a.segment) continue;  // same segment: nothing to gain
-    const Eigen::VectorXd q_a = path.at(a);
-    const Eigen::VectorXd q_b = path.at(b);
+    point_on(w, a, q_a);
+    point_on(w, b, q_b);
     ++call.motion_checks;
     if (!motions.is_motion_valid(q_a, q_b)) continue;
-    std::vector<Eigen::VectorXd> next(w.begin(), w.begin() + a.segment + 1);
-    if (a.t > 0.0) next.push_back(q_a);
-    if (b.t < 1.0) next.push_back(q_b);
-    next.insert(next.end(), w.begin() + b.segment + 1, w.end());
-    w = std::move(next);
+    // Keep w[0 .. a.segment], then q_a (if inside a segment), q_b (likewise), w[b.segment + 1 ..].
+    const auto first_kept_after = w.begin() + b.segment + 1;
+    auto out = w.begin() + a.segment + 1;
+    std::vector<Eigen::VectorXd> middle;
+    if (a.t > 0.0) middle.push_back(q_a);
+    if (b.t < 1.0) middle.push_back(q_b);
+    out = w.erase(out, first_kept_after);
+    w.insert(out, middle.begin(), middle.end());
+    cumulative_lengths(w, cum);
   }
-  return w;
 }
 
 }  // namespace
@@ -254,6 +294,11 @@ struct LocalPlanner::Impl {
   CallContext call;
   std::shared_ptr<ob::RealVectorStateSpace> space;
   ob::SpaceInformationPtr si;
+  // RRT-Connect (the default) is built once and restarted per call, with its sampler and problem;
+  // the other planners are built per call (their clear() does not promise a fresh planner).
+  std::shared_ptr<detail::ReusableRRTConnect> rrt_connect;
+  std::shared_ptr<SeededSampler> rrt_connect_sampler;
+  ob::ProblemDefinitionPtr rrt_connect_problem;
 
   Impl(JointBounds b, PlannerOptions o) : bounds(std::move(b)), options(std::move(o)) {
     check_bounds(bounds);
@@ -282,6 +327,43 @@ struct LocalPlanner::Impl {
     auto projection = std::make_shared<ob::RealVectorOrthogonalProjectionEvaluator>(space, axes);
     space->registerDefaultProjection(projection);
     projection->setup();
+    if (options.planner == "RRTConnect") {
+      rrt_connect = std::make_shared<detail::ReusableRRTConnect>(si);
+      if (options.range > 0.0) rrt_connect->setRange(options.range);
+      rrt_connect_sampler = std::make_shared<SeededSampler>(space.get(), bounds, 1u, &call.samples);
+      rrt_connect_problem = std::make_shared<ob::ProblemDefinition>(si);
+      rrt_connect->setProblemDefinition(rrt_connect_problem);
+      rrt_connect->setup();
+    }
+  }
+
+  // The planner of one call from `start` to `goal`, its trees empty and its generators seeded by `seed`.
+  ob::PlannerPtr planner_for(const Eigen::VectorXd& start, const Eigen::VectorXd& goal, std::uint32_t seed,
+                             ob::ProblemDefinitionPtr& pdef) {
+    ob::ScopedState<ob::RealVectorStateSpace> s(space);
+    ob::ScopedState<ob::RealVectorStateSpace> g(space);
+    for (int j = 0; j < n; ++j) {
+      s[j] = start(j);
+      g[j] = goal(j);
+    }
+    if (rrt_connect) {
+      pdef = rrt_connect_problem;
+      pdef->setStartAndGoalStates(s, g);
+      pdef->clearSolutionPaths();
+      // Stream 1 is what the sampler allocator would hand a fresh planner's first sampler.
+      rrt_connect_sampler->reseed(stream_seed(seed, call.next_stream++));
+      rrt_connect->restart(stream_seed(seed, 1u << 20), rrt_connect_sampler);
+      return rrt_connect;
+    }
+    ob::PlannerPtr planner = detail::planner_factories().at(options.planner)(si, stream_seed(seed, 1u << 20));
+    if (options.range > 0.0 && planner->params().hasParam("range")) {
+      planner->params().setParam("range", std::to_string(options.range));
+    }
+    pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(s, g);
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    return planner;
   }
 
   [[nodiscard]] bool admissible(const Eigen::VectorXd& q) const {
@@ -330,27 +412,15 @@ struct LocalPlanner::Impl {
       return finish(PlanStatus::kSolved);
     }
 
-    // One planner per call: its trees start empty and its generator is seeded by this call.
-    ob::PlannerPtr planner = detail::planner_factories().at(options.planner)(si, stream_seed(seed, 1u << 20));
+    // The call's planner: its trees start empty and its generators are seeded by this call.
+    ob::ProblemDefinitionPtr pdef;
+    ob::PlannerPtr planner = planner_for(start, goal, seed, pdef);
     // Free the planner's states on every exit: some OMPL 1.5 planners (LazyPRM) free them only in
     // clear(), not in their destructor.
     struct ClearOnExit {
       ob::Planner& planner;
       ~ClearOnExit() { planner.clear(); }
     } clear_on_exit{*planner};
-    if (options.range > 0.0 && planner->params().hasParam("range")) {
-      planner->params().setParam("range", std::to_string(options.range));
-    }
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    ob::ScopedState<ob::RealVectorStateSpace> s(space);
-    ob::ScopedState<ob::RealVectorStateSpace> g(space);
-    for (int j = 0; j < n; ++j) {
-      s[j] = start(j);
-      g[j] = goal(j);
-    }
-    pdef->setStartAndGoalStates(s, g);
-    planner->setProblemDefinition(pdef);
-    planner->setup();
     std::atomic<std::size_t> iterations{0};
     const std::size_t cap = options.max_iterations;
     // Stopping rule: the iteration cap or the wall-clock deadline (when there is one), whichever comes first.
@@ -381,7 +451,7 @@ struct LocalPlanner::Impl {
     }
     result.waypoints_before_shortcut = static_cast<int>(w.size());
     const Clock::time_point t_short = Clock::now();
-    w = shortcut(std::move(w), motions, call, options.shortcut_attempts, deadline);
+    shortcut(w, motions, call, options.shortcut_attempts, deadline);
     result.shortcut_time_s = seconds(Clock::now() - t_short);
     result.path.emplace(std::move(w));
     return finish(PlanStatus::kSolved);
