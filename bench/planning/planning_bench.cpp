@@ -238,7 +238,8 @@ void BM_ReplanOmplSimpleSetup(benchmark::State& state, int boxes) {
 
 // OMPL doing the same work as veer's side: its SimpleSetup built once per case outside the timed region (as veer's
 // planner is), the same exact motion check (the world's is_motion_valid), RRTConnect, then as many shortcut
-// attempts as veer's planner makes (PlannerOptions::shortcut_attempts) instead of simplifying for the budget.
+// attempts as veer's planner makes (PlannerOptions::shortcut_attempts) instead of simplifying for the budget, and
+// as many empty attempts (by default shortcutPath gives up after as many fruitless attempts as the path has states).
 class ExactMotions final : public ompl::base::MotionValidator {
  public:
   ExactMotions(const ompl::base::SpaceInformationPtr& si, const test::BoxWorld& world)
@@ -312,7 +313,7 @@ void BM_ReplanOmplSameWork(benchmark::State& state, int boxes) {
     const bool ok = st == ob::PlannerStatus::EXACT_SOLUTION;
     if (ok) {
       og::PathGeometric& path = ss.getSolutionPath();
-      ss.getPathSimplifier()->shortcutPath(path, shortcuts);
+      ss.getPathSimplifier()->shortcutPath(path, shortcuts, shortcuts);
       benchmark::DoNotOptimize(path.length());
     }
     checks.motions += validator.getValidMotionCount() + validator.getInvalidMotionCount() - motions_before;
