@@ -66,3 +66,17 @@ endif()
 
 # Fails on a long paragraph or an unbacked measured figure in the documents (scripts/check-docs).
 add_test(NAME docs.check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-docs WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The checks themselves fail on bad input: a fixture with a 125-word paragraph, one with a figure no table backs,
+# and scripts/test without the shared data (it must refuse to run rather than let tests skip).
+add_test(NAME docs.check_rejects_long_paragraph
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-docs ${CMAKE_CURRENT_SOURCE_DIR}/scripts/long_paragraph.md)
+set_tests_properties(docs.check_rejects_long_paragraph PROPERTIES
+                     PASS_REGULAR_EXPRESSION "long_paragraph.md:3: paragraph of 125 words")
+add_test(NAME docs.check_rejects_unbacked_figure
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-docs ${CMAKE_CURRENT_SOURCE_DIR}/scripts/unbacked_figure.md)
+set_tests_properties(docs.check_rejects_unbacked_figure PROPERTIES
+                     PASS_REGULAR_EXPRESSION "unbacked_figure.md:9: figure '2.7 x' in prose is in no table\ncheck-docs: 1 problems")
+add_test(NAME scripts.test_refuses_without_shared_data COMMAND ${PROJECT_SOURCE_DIR}/scripts/test)
+set_tests_properties(scripts.test_refuses_without_shared_data PROPERTIES
+                     ENVIRONMENT "VEER_SHARED_DATA=${CMAKE_CURRENT_BINARY_DIR}/no-such-data"
+                     PASS_REGULAR_EXPRESSION "scripts/test: the shared test data is missing: .*no-such-data")
