@@ -27,7 +27,7 @@ IN_HOUSE = {
 
 # Tables whose competitor does not do the same work as veer's side; the README section says how.
 OTHER_WORK = {
-    "replan": "simplifies for the rest of its budget and builds its FCL geometry every call",
+    "replan": "samples motions at OMPL's resolution (as MoveIt does); is given the local goal",
     "points_to_hulls": "no clustering, one hull of the centres",
     "octree_build": "octomap_keys inserts the same keys; the other two insert the raw points",
     "octree_query": "other queries on purpose",
@@ -56,14 +56,36 @@ def fmt_counter(v):
     return f"{v:.3g}"
 
 
+def tail_of(times):
+    """(p95, worst) of a run's per-repetition times by the nearest rank, None without repetitions."""
+    if not times:
+        return None
+    ranked = sorted(times)
+    return ranked[max(0, -(-95 * len(ranked) // 100) - 1)], ranked[-1]
+
+
+def reps_text(repetitions):
+    counts = sorted({len(t) for t in repetitions.values()})
+    if not counts:
+        return "the repetitions (the stored results keep no per-repetition times: no p95 or worst)"
+    n = str(counts[0]) if len(counts) == 1 else f"{counts[0]}-{counts[-1]}"
+    return f"{n} repetitions; p95 and worst of the repetitions' times"
+
+
 def render_program(path):
     data = json.loads(path.read_text())
     tables = {}  # table -> case -> impl -> (median ns, counters)
     impl_order = {}
     # Registration order (runs may be interleaved at random): tables, cases and columns as declared.
     order = lambda b: (b.get("family_index", 0), b.get("per_family_instance_index", 0))
+    # Per-repetition times of each run (stored when bench-report keeps the repetitions, not only aggregates).
+    repetitions = {}
+    for b in data["benchmarks"]:
+        if b.get("run_type") == "iteration":
+            repetitions.setdefault(b.get("run_name", b["name"]), []).append(to_ns(b["real_time"], b["time_unit"]))
+    has_aggregates = any(b.get("run_type") == "aggregate" for b in data["benchmarks"])
     for b in sorted(data["benchmarks"], key=order):
-        if b.get("aggregate_name", "median") != "median":
+        if b.get("aggregate_name", "median") != "median" or (has_aggregates and b.get("run_type") != "aggregate"):
             continue
         name = b.get("run_name", b["name"])
         # Fixed iteration counts ("/iterations:60") and manual timing ("/manual_time") are part of the run
@@ -76,14 +98,16 @@ def render_program(path):
                 "per_family_instance_index", "repetitions", "repetition_index", "threads",
                 "iterations", "real_time", "cpu_time", "time_unit"}
         counters = {k: v for k, v in b.items() if k not in skip and isinstance(v, (int, float))}
-        tables.setdefault(table, {}).setdefault(case, {})[impl] = (to_ns(b["real_time"], b["time_unit"]), counters)
+        tail = tail_of(repetitions.get(name, []))
+        tables.setdefault(table, {}).setdefault(case, {})[impl] = (to_ns(b["real_time"], b["time_unit"]), counters,
+                                                                   tail)
         impl_order.setdefault(table, [])
         if impl not in impl_order[table]:
             impl_order[table].append(impl)
     ctx = data.get("context", {})
     run = (f"_{ctx.get('num_cpus', '?')} CPUs at {ctx.get('mhz_per_cpu', '?')} MHz, "
            f"{ctx.get('library_build_type', '?')} Google Benchmark, run {ctx.get('date', '?')}; "
-           "medians of the repetitions._")
+           f"medians of {reps_text(repetitions)}._")
     blocks = {}  # table -> its heading and rows
     for table, cases in tables.items():
         lines = []
@@ -92,17 +116,17 @@ def render_program(path):
         impls = [base] + [i for i in impls if i != base]
         counter_names = []
         for case in cases.values():
-            for k in case.get(base, (0, {}))[1]:
+            for k in case.get(base, (0, {}, None))[1]:
                 if k not in counter_names:
                     counter_names.append(k)
         lines.append(f"### {table}")
         lines.append("")
-        header = ["case"] + impls + counter_names
+        header = ["case"] + impls + [f"{i} p95 / worst" for i in impls] + counter_names
         lines.append("| " + " | ".join(header) + " |")
         lines.append("|" + "---|" * len(header))
         for case, results in cases.items():
             row = [case]
-            base_ns = results.get(base, (None, {}))[0]
+            base_ns = results.get(base, (None, {}, None))[0]
             for impl in impls:
                 if impl not in results:
                     row.append("—")
@@ -112,7 +136,10 @@ def render_program(path):
                 if impl != base and base_ns:
                     cell += f" ({ns / base_ns:.1f}x)"
                 row.append(cell)
-            counters = results.get(base, (0, {}))[1]
+            for impl in impls:
+                tail = results[impl][2] if impl in results else None
+                row.append(f"{fmt_time(tail[0])} / {fmt_time(tail[1])}" if tail else "—")
+            counters = results.get(base, (0, {}, None))[1]
             row += [fmt_counter(counters[k]) if k in counters else "" for k in counter_names]
             lines.append("| " + " | ".join(row) + " |")
         lines.append("")
@@ -161,7 +188,11 @@ def main():
            "Generated by `scripts/bench-report` from the Google Benchmark programs in `bench/` and their "
            "`bench/<layer>/README.md`; do not edit by hand.", ""]
     doc += competitor_summary([blocks for _, _, blocks in rendered])
-    doc += ["Times are medians; `(Nx)` is that implementation's median divided by veer's (above 1: veer is faster).",
+    doc += ["Times are medians of the repetitions; `(Nx)` is that implementation's median divided by veer's (above 1: "
+            "veer is faster). The `p95 / worst` columns are the 95th percentile (nearest rank) and the slowest of the "
+            "same repetitions, each repetition's time being its mean over its iterations; where a benchmark records "
+            "every call (`p95_ms`, `worst_ms` counters) those are per call. `—`: the stored results of that program "
+            "keep no per-repetition times yet. The machine is shared, so tails include other programs' load.",
             ""]
     for program, run, blocks in rendered:
         layer = program.removesuffix("_bench")

@@ -135,6 +135,9 @@ ControllerConfig replan_config() {
   ControllerConfig config;
   config.deadline_s = 0.0;
   config.check_distance_m = 2.0;  // always check the path ahead: this measures the re-plan, not the trigger
+  // Nor speed and separation monitoring: the suite's cubes are within its protective distance of an arm that
+  // cannot stop at once, so it would stop or slow the arm before the path is checked.
+  config.ssm = false;
   return config;
 }
 
@@ -156,6 +159,9 @@ double true_clearance(const std::vector<VectorXd>& waypoints, const veer::geomet
 // they produced come closer to the cube than required (dense ground truth) or touch it.
 struct ReplanTally {
   std::vector<double> ms;
+  std::vector<double> local_goal_ms;       // veer's side: finding the local goal, which fcl_ompl is given
+  std::vector<double> first_solution_ms;   // where a side reports it: up to its planner's first solution
+  std::vector<double> post_processing_ms;  // and shortcutting that solution
   long attempts{0};
   long solved{0};
   long within_budget{0};
@@ -169,6 +175,21 @@ struct ReplanTally {
     state.counters["within_budget_pct"] = n > 0 ? 100.0 * static_cast<double>(within_budget) / n : 0.0;
     state.counters["replan_median_ms"] = ms.empty() ? 0.0 : ms[ms.size() / 2];
     state.counters["replan_p95_ms"] = ms.empty() ? 0.0 : ms[static_cast<std::size_t>(0.95 * (ms.size() - 1))];
+    for (auto* part : {&local_goal_ms, &first_solution_ms, &post_processing_ms}) std::sort(part->begin(), part->end());
+    if (!local_goal_ms.empty()) {
+      state.counters["local_goal_median_ms"] = local_goal_ms[local_goal_ms.size() / 2];
+      state.counters["local_goal_p95_ms"] = local_goal_ms[static_cast<std::size_t>(0.95 * (local_goal_ms.size() - 1))];
+    }
+    if (!first_solution_ms.empty()) {
+      state.counters["first_solution_median_ms"] = first_solution_ms[first_solution_ms.size() / 2];
+      state.counters["first_solution_p95_ms"] =
+          first_solution_ms[static_cast<std::size_t>(0.95 * (first_solution_ms.size() - 1))];
+    }
+    if (!post_processing_ms.empty()) {
+      state.counters["post_processing_median_ms"] = post_processing_ms[post_processing_ms.size() / 2];
+      state.counters["post_processing_p95_ms"] =
+          post_processing_ms[static_cast<std::size_t>(0.95 * (post_processing_ms.size() - 1))];
+    }
     state.counters["paths_too_close"] = static_cast<double>(too_close);
     state.counters["paths_touching"] = static_cast<double>(touching);
   }
@@ -223,7 +244,8 @@ void BM_Replan(benchmark::State& state) {
     if (!d.replan_attempted) continue;
     ++tally.attempts;
     const double seconds = d.times.local_goal_s + d.times.replan_s;
-    tally.ms.push_back(1e3 * seconds);
+    tally.ms.push_back(1e3 * d.times.replan_s);  // the re-plan proper, what fcl_ompl's call does
+    tally.local_goal_ms.push_back(1e3 * d.times.local_goal_s);
     if (d.action != Action::kNewPath) continue;
     ++tally.solved;
     if (seconds <= config.plan_budget_s) ++tally.within_budget;
@@ -245,6 +267,9 @@ void BM_ReplanFclOmpl(benchmark::State& state) {
   const ControllerConfig config = replan_config();
   const auto& outcomes = veer_outcomes();
   static std::vector<std::optional<double>> clearance(suite().size());  // dense truth of each solved path, once
+  // FCL's shapes of each case, built once outside the timed loop.
+  std::vector<veer::bench::FclScene> scenes;
+  for (const BlockedCase& c : suite()) scenes.emplace_back(baxter(), c.obstacles);
   ReplanTally tally;
   std::size_t i = 0;
   for (auto _ : state) {
@@ -252,11 +277,13 @@ void BM_ReplanFclOmpl(benchmark::State& state) {
     const auto& problem = outcomes[k].problem;
     if (!problem) continue;
     const veer::bench::FclOmplResult r = veer::bench::fcl_ompl_replan(
-        baxter(), suite()[k].obstacles, problem->region, problem->start, problem->local_goal, problem->clearance_m,
-        problem->obstacle_margin_m, config.plan_budget_s);
+        baxter(), scenes[k], problem->region, problem->start, problem->local_goal, problem->clearance_m,
+        problem->obstacle_margin_m, config.plan_budget_s, config.shortcut_attempts);
     ++tally.attempts;
     tally.ms.push_back(1e3 * r.seconds);
+    tally.first_solution_ms.push_back(1e3 * r.first_solution_s);
     if (!r.path) continue;
+    tally.post_processing_ms.push_back(1e3 * r.post_processing_s);
     ++tally.solved;
     if (r.seconds <= config.plan_budget_s) ++tally.within_budget;
     state.PauseTiming();

@@ -16,23 +16,34 @@
 
 namespace veer::bench {
 
-FclOmplResult fcl_ompl_replan(const robot::RobotModel& robot, const perception::ObstacleSet& obstacles,
+struct FclScene::Shapes {
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> links;
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> hulls;
+};
+
+FclScene::FclScene(const robot::RobotModel& robot, const perception::ObstacleSet& obstacles)
+    : shapes(std::make_unique<Shapes>()) {
+  for (const auto& s : robot.collision.shapes) {
+    const auto& c = std::get<geometry::Cylinder>(s.shape);
+    shapes->links.push_back(std::make_shared<fcl::Cylinderd>(c.radius + s.padding, c.length + 2.0 * s.padding));
+  }
+  for (const auto& o : obstacles.obstacles) shapes->hulls.push_back(test::to_fcl_convex(o.hull_W));
+}
+FclScene::~FclScene() = default;
+FclScene::FclScene(FclScene&&) noexcept = default;
+
+FclOmplResult fcl_ompl_replan(const robot::RobotModel& robot, const FclScene& scene,
                               const planning::JointBounds& bounds, const Eigen::VectorXd& start,
-                              const Eigen::VectorXd& goal, double clearance_m, double margin_m, double budget_s) {
+                              const Eigen::VectorXd& goal, double clearance_m, double margin_m, double budget_s,
+                              int shortcut_attempts) {
   namespace ob = ompl::base;
   namespace og = ompl::geometric;
   using Clock = std::chrono::steady_clock;
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const auto t0 = Clock::now();
   const int n = static_cast<int>(start.size());
-
-  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> links;
-  for (const auto& s : robot.collision.shapes) {
-    const auto& c = std::get<geometry::Cylinder>(s.shape);
-    links.push_back(std::make_shared<fcl::Cylinderd>(c.radius + s.padding, c.length + 2.0 * s.padding));
-  }
-  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> hulls;
-  for (const auto& o : obstacles.obstacles) hulls.push_back(test::to_fcl_convex(o.hull_W));
+  const auto& links = scene.shapes->links;
+  const auto& hulls = scene.shapes->hulls;
   robot::LinkPoses poses(robot.chain);
   std::vector<Eigen::Isometry3d> X_WS(links.size());
   const double required = clearance_m + margin_m;
@@ -70,10 +81,16 @@ FclOmplResult fcl_ompl_replan(const robot::RobotModel& robot, const perception::
   }
   ss.setStartAndGoalStates(from, to);
   FclOmplResult out;
-  if (ss.solve(budget_s) == ob::PlannerStatus::EXACT_SOLUTION) {
-    const double left = budget_s - std::chrono::duration<double>(Clock::now() - t0).count();
-    if (left > 0.0) ss.simplifySolution(left);
-    const og::PathGeometric& p = ss.getSolutionPath();
+  const auto t_solve = Clock::now();
+  const bool solved = ss.solve(budget_s) == ob::PlannerStatus::EXACT_SOLUTION;
+  const auto t_post = Clock::now();
+  out.first_solution_s = std::chrono::duration<double>(t_post - t_solve).count();
+  if (solved) {
+    og::PathGeometric& p = ss.getSolutionPath();
+    // As many attempts as veer's shortcutting makes, and as many empty ones (OMPL's default gives up sooner).
+    const auto attempts = static_cast<unsigned>(shortcut_attempts);
+    ss.getPathSimplifier()->shortcutPath(p, attempts, attempts);
+    out.post_processing_s = std::chrono::duration<double>(Clock::now() - t_post).count();
     std::vector<Eigen::VectorXd> w;
     for (std::size_t i = 0; i < p.getStateCount(); ++i) {
       w.emplace_back(
