@@ -113,10 +113,13 @@ std::vector<BlockedCase> blocked_suite(const veer::robot::RobotModel& robot, int
   return suite;
 }
 
-Decision step(Controller& c, const JointPath& path, double s, const ObstacleSet& set, bool new_frame) {
+// One step with the arm at rest at arc length s; t_s is the robot state's time (a frame stamped later would stop).
+Decision step(Controller& c, const JointPath& path, double s, const ObstacleSet& set, bool new_frame,
+              double t_s = 0.0) {
   const VectorXd q = path.at(s);
   const VectorXd qdot = VectorXd::Zero(7);
   ControllerInput in;
+  in.t_s = t_s;
   in.q = std::span<const double>(q.data(), 7);
   in.qdot = std::span<const double>(qdot.data(), 7);
   in.path = &path;
@@ -371,7 +374,7 @@ void BM_StepWithPerception(benchmark::State& state, double t, double path_fracti
   for (auto _ : state) {
     pipeline.process(image, camera, sc.camera.pose(), arm, t, set);
     perception_ms = 1e3 * set.timings.total_s;
-    d = step(controller, path, s, set, true);
+    d = step(controller, path, s, set, true, t);
     benchmark::DoNotOptimize(d.action);
   }
   state.counters["obstacles"] = static_cast<double>(set.obstacles.size());
@@ -381,6 +384,7 @@ void BM_StepWithPerception(benchmark::State& state, double t, double path_fracti
   state.counters["replanned"] = d.replan_attempted ? 1.0 : 0.0;
   state.counters["new_path"] = d.action == veer::avoidance::Action::kNewPath ? 1.0 : 0.0;
   state.counters["replan_ms"] = 1e3 * d.times.replan_s;
+  state.SetLabel(veer::avoidance::to_string(d.reason));
 }
 
 }  // namespace
