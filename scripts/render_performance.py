@@ -4,7 +4,9 @@
 Naming convention of a benchmark: "<table>/<case...>/<implementation>". Rows of one table share
 <table>; a row is a <case...>; columns are implementations, veer's first. Each cell is the median
 time; cells of other implementations also show how many times slower (>1) or faster (<1) than veer.
-User counters of veer's run (e.g. points, iterations) are shown after the times.
+User counters of veer's run (e.g. points, iterations) are shown after the times; when the other
+implementations report counters too, every side's counters go to a second table below (case, side).
+Each implementation also gets a "p95 / worst" column of its per-repetition times.
 
 A program's prose comes from bench/<layer>/README.md: the text before its first "## " heading opens
 the program's section, and each "## <table>" section (purpose, scene, columns, competitor, targets)
@@ -57,11 +59,16 @@ def fmt_counter(v):
 
 
 def tail_of(times):
-    """(p95, worst) of a run's per-repetition times by the nearest rank, None without repetitions."""
+    """(p95, worst) of a run's per-repetition times, None without repetitions. The p95 interpolates
+    linearly between the two ranks around it (as numpy's default does), so that with few repetitions it is
+    not simply the worst."""
     if not times:
         return None
     ranked = sorted(times)
-    return ranked[max(0, -(-95 * len(ranked) // 100) - 1)], ranked[-1]
+    at = 0.95 * (len(ranked) - 1)
+    low = int(at)
+    high = min(low + 1, len(ranked) - 1)
+    return ranked[low] + (at - low) * (ranked[high] - ranked[low]), ranked[-1]
 
 
 def reps_text(repetitions):
@@ -70,6 +77,26 @@ def reps_text(repetitions):
         return "the repetitions (the stored results keep no per-repetition times: no p95 or worst)"
     n = str(counts[0]) if len(counts) == 1 else f"{counts[0]}-{counts[-1]}"
     return f"{n} repetitions; p95 and worst of the repetitions' times"
+
+
+def counter_table(cases, impls):
+    """Rows (case, side) of every side's counters, for tables whose competitors report counters too."""
+    names = []
+    for results in cases.values():
+        for impl in impls:
+            for k in results.get(impl, (0, {}, None))[1]:
+                if k not in names:
+                    names.append(k)
+    lines = ["_Counters of each side (medians over the repetitions; empty: that side does not report it):_", "",
+             "| case | side | " + " | ".join(names) + " |", "|" + "---|" * (len(names) + 2)]
+    for case, results in cases.items():
+        for impl in impls:
+            if impl not in results:
+                continue
+            counters = results[impl][1]
+            lines.append("| " + " | ".join([case, impl] + [fmt_counter(counters[k]) if k in counters else ""
+                                                          for k in names]) + " |")
+    return lines + [""]
 
 
 def render_program(path):
@@ -119,6 +146,11 @@ def render_program(path):
             for k in case.get(base, (0, {}, None))[1]:
                 if k not in counter_names:
                     counter_names.append(k)
+        # When other columns have counters of their own, every side's counters go to a second table.
+        others_count = any(results[i][1] for results in cases.values() for i in impls[1:] if i in results)
+        per_side = counter_table(cases, impls) if others_count else []
+        if others_count:
+            counter_names = []
         lines.append(f"### {table}")
         lines.append("")
         header = ["case"] + impls + [f"{i} p95 / worst" for i in impls] + counter_names
@@ -143,6 +175,7 @@ def render_program(path):
             row += [fmt_counter(counters[k]) if k in counters else "" for k in counter_names]
             lines.append("| " + " | ".join(row) + " |")
         lines.append("")
+        lines += per_side
         blocks[table] = (lines, impls)
     return run, blocks
 
@@ -189,7 +222,7 @@ def main():
            "`bench/<layer>/README.md`; do not edit by hand.", ""]
     doc += competitor_summary([blocks for _, _, blocks in rendered])
     doc += ["Times are medians of the repetitions; `(Nx)` is that implementation's median divided by veer's (above 1: "
-            "veer is faster). The `p95 / worst` columns are the 95th percentile (nearest rank) and the slowest of the "
+            "veer is faster). The `p95 / worst` columns are the 95th percentile (interpolated) and the slowest of the "
             "same repetitions, each repetition's time being its mean over its iterations; where a benchmark records "
             "every call (`p95_ms`, `worst_ms` counters) those are per call. `—`: the stored results of that program "
             "keep no per-repetition times yet. The machine is shared, so tails include other programs' load.",
