@@ -142,14 +142,16 @@ class SeededSampler final : public ob::StateSampler {
   void sampleUniform(ob::State* state) override {
     ++*samples_;
     double* v = values(state);
-    for (Eigen::Index j = 0; j < bounds_.lower.size(); ++j) v[j] = generator_.uniform(bounds_.lower(j), bounds_.upper(j));
+    for (Eigen::Index j = 0; j < bounds_.lower.size(); ++j)
+      v[j] = generator_.uniform(bounds_.lower(j), bounds_.upper(j));
   }
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
     ++*samples_;
     double* v = values(state);
     const double* c = near->as<ob::RealVectorStateSpace::StateType>()->values;
     for (Eigen::Index j = 0; j < bounds_.lower.size(); ++j) {
-      v[j] = generator_.uniform(std::max(bounds_.lower(j), c[j] - distance), std::min(bounds_.upper(j), c[j] + distance));
+      v[j] =
+          generator_.uniform(std::max(bounds_.lower(j), c[j] - distance), std::min(bounds_.upper(j), c[j] + distance));
     }
   }
   void sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) override {
