@@ -43,30 +43,6 @@ std::uint32_t stream_seed(std::uint32_t seed, std::uint64_t stream) {
   return out == 0 ? 1u : out;
 }
 
-// The generator of a call's random streams: SplitMix64 itself (it passes BigCrush), seeded in one
-// step. std::mt19937 costs a 624-word seeding and a twist per stream, more than a short re-plan's draws.
-class StreamGenerator {
- public:
-  using result_type = std::uint64_t;
-  explicit StreamGenerator(std::uint64_t seed = 1) : state_(seed) {}
-  void seed(std::uint64_t seed) { state_ = seed; }
-  static constexpr result_type min() { return 0; }
-  static constexpr result_type max() { return ~result_type{0}; }
-  result_type operator()() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in [0, 1), 53 random bits.
-  double unit() { return static_cast<double>((*this)() >> 11) * 0x1.0p-53; }
-  /// Uniform in [lo, hi).
-  double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
-
- private:
-  std::uint64_t state_;
-};
-
 // What one plan() call lends to the OMPL callbacks.
 struct CallContext {
   const StateChecker* states{nullptr};
@@ -134,24 +110,21 @@ class SeededSampler final : public ob::StateSampler {
  public:
   SeededSampler(const ob::StateSpace* space, const JointBounds& bounds, std::uint32_t seed,
                 std::atomic<std::size_t>* samples)
-      : ob::StateSampler(space), bounds_(bounds), samples_(samples), generator_(seed) {}
-  void reseed(std::uint32_t seed) {
-    generator_.seed(seed);
-    gaussian_.reset();  // it may hold a second variate of the last call
+      : ob::StateSampler(space), bounds_(bounds), samples_(samples) {
+    rng_.setLocalSeed(seed);
   }
+  void reseed(std::uint32_t seed) { rng_.setLocalSeed(seed); }
   void sampleUniform(ob::State* state) override {
     ++*samples_;
     double* v = values(state);
-    for (Eigen::Index j = 0; j < bounds_.lower.size(); ++j)
-      v[j] = generator_.uniform(bounds_.lower(j), bounds_.upper(j));
+    for (Eigen::Index j = 0; j < bounds_.lower.size(); ++j) v[j] = rng_.uniformReal(bounds_.lower(j), bounds_.upper(j));
   }
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
     ++*samples_;
     double* v = values(state);
     const double* c = near->as<ob::RealVectorStateSpace::StateType>()->values;
     for (Eigen::Index j = 0; j < bounds_.lower.size(); ++j) {
-      v[j] =
-          generator_.uniform(std::max(bounds_.lower(j), c[j] - distance), std::min(bounds_.upper(j), c[j] + distance));
+      v[j] = rng_.uniformReal(std::max(bounds_.lower(j), c[j] - distance), std::min(bounds_.upper(j), c[j] + distance));
     }
   }
   void sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) override {
@@ -159,7 +132,7 @@ class SeededSampler final : public ob::StateSampler {
     double* v = values(state);
     const double* m = mean->as<ob::RealVectorStateSpace::StateType>()->values;
     for (Eigen::Index j = 0; j < bounds_.lower.size(); ++j) {
-      v[j] = std::clamp(m[j] + std_dev * gaussian_(generator_), bounds_.lower(j), bounds_.upper(j));
+      v[j] = std::clamp(rng_.gaussian(m[j], std_dev), bounds_.lower(j), bounds_.upper(j));
     }
   }
 
@@ -167,8 +140,6 @@ class SeededSampler final : public ob::StateSampler {
   static double* values(ob::State* state) { return state->as<ob::RealVectorStateSpace::StateType>()->values; }
   const JointBounds& bounds_;
   std::atomic<std::size_t>* samples_;
-  StreamGenerator generator_;  // in place of the base class's OMPL generator, left unused
-  std::normal_distribution<double> gaussian_;
 };
 
 void check_bounds(const JointBounds& b) {
@@ -258,14 +229,15 @@ void shortcut(std::vector<Eigen::VectorXd>& w, const MotionChecker& motions, Cal
       ++i;
     }
   }
-  StreamGenerator rng(stream_seed(call.seed, 0));
+  std::mt19937_64 rng(stream_seed(call.seed, 0));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<double> cum;
   cumulative_lengths(w, cum);
   Eigen::VectorXd q_a(w.front().size());
   Eigen::VectorXd q_b(w.front().size());
   for (int k = 0; k < attempts && w.size() > 2 && in_time(); ++k) {
-    double s_a = rng.unit() * cum.back();
-    double s_b = rng.unit() * cum.back();
+    double s_a = unit(rng) * cum.back();
+    double s_b = unit(rng) * cum.back();
     if (s_a > s_b) std::swap(s_a, s_b);
     const PathPosition a = position_on(cum, s_a);
     const PathPosition b = position_on(cum, s_b);
