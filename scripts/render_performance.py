@@ -34,7 +34,7 @@ OTHER_WORK = {
     "octree_build": "octomap_keys inserts the same keys; the other two insert the raw points",
     "octree_query": "other queries on purpose",
     "gjk_penetrating": "FCL's contact query, not to veer's tolerance",
-    "local_replan": "ompl_same_work does the same work; ompl_simple_setup rebuilds SimpleSetup and samples motions",
+    "local_replan": "ompl_same_work does the same work; veer_built_per_call also builds its planner; ompl_simple_setup rebuilds SimpleSetup and samples motions",
 }
 
 

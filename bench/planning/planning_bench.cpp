@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -161,15 +162,21 @@ void report(benchmark::State& state, std::vector<double>& times, std::size_t sol
   state.counters["in_20ms"] = n > 0 ? static_cast<double>(in_budget) / n : 0.0;
 }
 
-void BM_ReplanVeer(benchmark::State& state, int boxes) {
+// veer's side; with `built_per_call` its LocalPlanner is built inside the timed region for every case, as the
+// controller does (its region changes per re-plan), otherwise once for the suite.
+void BM_ReplanVeer(benchmark::State& state, int boxes, bool built_per_call) {
   const std::vector<Case> suite = make_suite(boxes, 50);
-  LocalPlanner planner(bounds());
+  std::optional<LocalPlanner> kept;
+  if (!built_per_call) kept.emplace(bounds());
   CheckCount checks;
   std::vector<double> times;
   std::size_t solved = 0, in_budget = 0, i = 0;
   for (auto _ : state) {
     const Case& c = suite[i % suite.size()];
     const auto t0 = Clock::now();
+    std::optional<LocalPlanner> fresh;
+    if (built_per_call) fresh.emplace(bounds());
+    LocalPlanner& planner = built_per_call ? *fresh : *kept;
     const LocalGoal goal = local_goal(c);
     const PathPosition from{0, 0.0};
     const PlanResult r = planner.plan(c.global.front(), goal.q, c.world, c.world, static_cast<std::uint32_t>(i + 1));
@@ -336,7 +343,9 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("trajectory_retime/waypoints=8/veer", BM_Retime, 8);
   for (const int boxes : {1, 3, 8}) {
     const std::string table = "local_replan/boxes7d=" + std::to_string(boxes);
-    benchmark::RegisterBenchmark((table + "/veer").c_str(), BM_ReplanVeer, boxes)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((table + "/veer").c_str(), BM_ReplanVeer, boxes, false)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((table + "/veer_built_per_call").c_str(), BM_ReplanVeer, boxes, true)
+        ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark((table + "/ompl_same_work").c_str(), BM_ReplanOmplSameWork, boxes)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark((table + "/ompl_simple_setup").c_str(), BM_ReplanOmplSimpleSetup, boxes)
