@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -142,9 +143,18 @@ std::vector<Case> make_suite(int boxes, int count) {
   return suite;
 }
 
-void report(benchmark::State& state, std::vector<double>& times, std::size_t solved, std::size_t in_budget) {
+// Checks made by one side, summed over its cases: the work the checkers did.
+struct CheckCount {
+  std::size_t states{0};
+  std::size_t motions{0};
+};
+
+void report(benchmark::State& state, std::vector<double>& times, std::size_t solved, std::size_t in_budget,
+            const CheckCount& checks) {
   std::sort(times.begin(), times.end());
   const auto n = static_cast<double>(times.size());
+  state.counters["state_checks"] = n > 0 ? static_cast<double>(checks.states) / n : 0.0;
+  state.counters["motion_checks"] = n > 0 ? static_cast<double>(checks.motions) / n : 0.0;
   state.counters["median_ms"] = times.empty() ? 0.0 : 1e3 * times[times.size() / 2];
   state.counters["p95_ms"] = times.empty() ? 0.0 : 1e3 * times[times.size() * 95 / 100];
   state.counters["worst_ms"] = times.empty() ? 0.0 : 1e3 * times.back();
@@ -152,26 +162,35 @@ void report(benchmark::State& state, std::vector<double>& times, std::size_t sol
   state.counters["in_20ms"] = n > 0 ? static_cast<double>(in_budget) / n : 0.0;
 }
 
-void BM_ReplanVeer(benchmark::State& state, int boxes) {
+// veer's side; with `built_per_call` its LocalPlanner is built inside the timed region for every case, as the
+// controller does (its region changes per re-plan), otherwise once for the suite.
+void BM_ReplanVeer(benchmark::State& state, int boxes, bool built_per_call) {
   const std::vector<Case> suite = make_suite(boxes, 50);
-  LocalPlanner planner(bounds());
+  std::optional<LocalPlanner> kept;
+  if (!built_per_call) kept.emplace(bounds());
+  CheckCount checks;
   std::vector<double> times;
   std::size_t solved = 0, in_budget = 0, i = 0;
   for (auto _ : state) {
     const Case& c = suite[i % suite.size()];
     const auto t0 = Clock::now();
+    std::optional<LocalPlanner> fresh;
+    if (built_per_call) fresh.emplace(bounds());
+    LocalPlanner& planner = built_per_call ? *fresh : *kept;
     const LocalGoal goal = local_goal(c);
     const PathPosition from{0, 0.0};
     const PlanResult r = planner.plan(c.global.front(), goal.q, c.world, c.world, static_cast<std::uint32_t>(i + 1));
     bool ok = r.status == PlanStatus::kSolved;
     if (ok) benchmark::DoNotOptimize(c.global.splice(from, goal.position, *r.path).length());
+    checks.states += r.state_checks;
+    checks.motions += r.motion_checks;
     const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
     times.push_back(dt);
     solved += ok;
     in_budget += ok && dt <= kBudget;
     ++i;
   }
-  report(state, times, solved, in_budget);
+  report(state, times, solved, in_budget, checks);
 }
 
 // Plain OMPL as a user would write it: SimpleSetup, RRTConnect, OMPL's discrete motion validator
@@ -181,6 +200,7 @@ void BM_ReplanOmplSimpleSetup(benchmark::State& state, int boxes) {
   namespace og = ompl::geometric;
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   const std::vector<Case> suite = make_suite(boxes, 50);
+  CheckCount checks;
   std::vector<double> times;
   std::size_t solved = 0, in_budget = 0, i = 0;
   for (auto _ : state) {
@@ -194,6 +214,7 @@ void BM_ReplanOmplSimpleSetup(benchmark::State& state, int boxes) {
     space->setBounds(rb);
     og::SimpleSetup ss(space);
     ss.setStateValidityChecker([&](const ob::State* s) {
+      ++checks.states;
       return c.world.is_valid(
           Eigen::Map<const Eigen::VectorXd>(s->as<ob::RealVectorStateSpace::StateType>()->values, kJoints));
     });
@@ -211,18 +232,21 @@ void BM_ReplanOmplSimpleSetup(benchmark::State& state, int boxes) {
       if (left > 0) ss.simplifySolution(left);
       benchmark::DoNotOptimize(ss.getSolutionPath().length());
     }
+    const auto& validator = *ss.getSpaceInformation()->getMotionValidator();
+    checks.motions += validator.getValidMotionCount() + validator.getInvalidMotionCount();
     const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
     times.push_back(dt);
     solved += ok;
     in_budget += ok && dt <= kBudget;
     ++i;
   }
-  report(state, times, solved, in_budget);
+  report(state, times, solved, in_budget, checks);
 }
 
 // OMPL doing the same work as veer's side: its SimpleSetup built once per case outside the timed region (as veer's
 // planner is), the same exact motion check (the world's is_motion_valid), RRTConnect, then as many shortcut
-// attempts as veer's planner makes (PlannerOptions::shortcut_attempts) instead of simplifying for the budget.
+// attempts as veer's planner makes (PlannerOptions::shortcut_attempts) instead of simplifying for the budget, and
+// as many empty attempts (by default shortcutPath gives up after as many fruitless attempts as the path has states).
 class ExactMotions final : public ompl::base::MotionValidator {
  public:
   ExactMotions(const ompl::base::SpaceInformationPtr& si, const test::BoxWorld& world)
@@ -255,6 +279,7 @@ void BM_ReplanOmplSameWork(benchmark::State& state, int boxes) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   const std::vector<Case> suite = make_suite(boxes, 50);
   const unsigned shortcuts = static_cast<unsigned>(PlannerOptions{}.shortcut_attempts);
+  CheckCount checks;
   std::vector<std::unique_ptr<og::SimpleSetup>> setups;
   for (const Case& c : suite) {
     auto space = std::make_shared<ob::RealVectorStateSpace>(kJoints);
@@ -264,7 +289,8 @@ void BM_ReplanOmplSameWork(benchmark::State& state, int boxes) {
     space->setBounds(rb);
     auto ss = std::make_unique<og::SimpleSetup>(space);
     const test::BoxWorld* world = &c.world;
-    ss->setStateValidityChecker([world](const ob::State* s) {
+    ss->setStateValidityChecker([world, &checks](const ob::State* s) {
+      ++checks.states;
       return world->is_valid(
           Eigen::Map<const Eigen::VectorXd>(s->as<ob::RealVectorStateSpace::StateType>()->values, kJoints));
     });
@@ -288,20 +314,23 @@ void BM_ReplanOmplSameWork(benchmark::State& state, int boxes) {
       target[j] = goal.q(j);
     }
     ss.setStartAndGoalStates(start, target);
+    const auto& validator = *ss.getSpaceInformation()->getMotionValidator();
+    const unsigned motions_before = validator.getValidMotionCount() + validator.getInvalidMotionCount();
     const ob::PlannerStatus st = ss.solve(kBudget);
     const bool ok = st == ob::PlannerStatus::EXACT_SOLUTION;
     if (ok) {
       og::PathGeometric& path = ss.getSolutionPath();
-      ss.getPathSimplifier()->shortcutPath(path, shortcuts);
+      ss.getPathSimplifier()->shortcutPath(path, shortcuts, shortcuts);
       benchmark::DoNotOptimize(path.length());
     }
+    checks.motions += validator.getValidMotionCount() + validator.getInvalidMotionCount() - motions_before;
     const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
     times.push_back(dt);
     solved += ok;
     in_budget += ok && dt <= kBudget;
     ++i;
   }
-  report(state, times, solved, in_budget);
+  report(state, times, solved, in_budget, checks);
 }
 
 }  // namespace
@@ -314,7 +343,9 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("trajectory_retime/waypoints=8/veer", BM_Retime, 8);
   for (const int boxes : {1, 3, 8}) {
     const std::string table = "local_replan/boxes7d=" + std::to_string(boxes);
-    benchmark::RegisterBenchmark((table + "/veer").c_str(), BM_ReplanVeer, boxes)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((table + "/veer").c_str(), BM_ReplanVeer, boxes, false)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((table + "/veer_built_per_call").c_str(), BM_ReplanVeer, boxes, true)
+        ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark((table + "/ompl_same_work").c_str(), BM_ReplanOmplSameWork, boxes)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark((table + "/ompl_simple_setup").c_str(), BM_ReplanOmplSimpleSetup, boxes)
