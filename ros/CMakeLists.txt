@@ -58,7 +58,8 @@ target_include_directories(veer_baxter_msgs_headers SYSTEM INTERFACE ${veer_gene
 add_dependencies(veer_baxter_msgs_headers veer_baxter_msgs)
 
 # The node's logic and the message conversions, shared by veer_node and `veer replay-bag`.
-add_library(veer_ros_node_core STATIC src/messages.cpp src/node_setup.cpp src/avoidance_node.cpp src/ros_convert.cpp)
+add_library(veer_ros_node_core STATIC src/messages.cpp src/node_setup.cpp src/command_stream.cpp src/avoidance_node.cpp
+                                      src/ros_convert.cpp)
 target_include_directories(veer_ros_node_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(veer_ros_node_core PUBLIC veer::veer PkgConfig::VEER_ROS)
 veer_target_defaults(veer_ros_node_core)

@@ -9,6 +9,7 @@
 #include <span>
 #include <sstream>
 
+#include "command_stream.hpp"
 #include "messages.hpp"
 #include "node_setup.hpp"
 #include "veer/avoidance/controller.hpp"
@@ -106,7 +107,29 @@ struct AvoidanceNode::Impl {
     return a;
   }
 
-  plain::JointTrajectory command(const avoidance::Decision& d, const plain::Time& stamp) const {
+  // The motion a decision commands from the arm's configuration: the waypoints to follow and the speed scale;
+  // none for a stop.
+  struct Motion {
+    std::vector<Eigen::VectorXd> waypoints;
+    double scale{1.0};
+  };
+  std::optional<Motion> motion_of(const avoidance::Decision& d) const {
+    if (d.action == avoidance::Action::kStop || !path) return std::nullopt;
+    Motion m;
+    m.scale = setup.speed_scale;
+    if (d.action == avoidance::Action::kNewPath && d.path) {
+      m.waypoints = d.path->waypoints();
+      if (d.path_speed_scale > 0.0) m.scale = d.path_speed_scale;
+    } else {
+      m.waypoints.push_back(q);
+      const planning::PathPosition at = path->closest_position(q);
+      for (int i = at.segment + 1; i < path->waypoint_count(); ++i) m.waypoints.push_back(path->waypoint(i));
+      if (d.action == avoidance::Action::kScaleSpeed) m.scale *= d.speed_factor;
+    }
+    return m;
+  }
+
+  plain::JointTrajectory command(const std::optional<Motion>& motion, const plain::Time& stamp) const {
     plain::JointTrajectory msg;
     msg.header.stamp = stamp;
     msg.joint_names = names;
@@ -118,24 +141,13 @@ struct AvoidanceNode::Impl {
       msg.points.push_back(pt);
     };
     const Eigen::VectorXd hold = have_state ? q : Eigen::VectorXd::Zero(setup.robot.chain.dof());
-    if (d.action == avoidance::Action::kStop || !path) {
+    if (!motion) {
       point(hold, 0.0);  // hold where the arm is: the robot's controller brakes at its limits
       return msg;
     }
-    std::vector<Eigen::VectorXd> waypoints;
-    double scale = setup.speed_scale;
-    if (d.action == avoidance::Action::kNewPath && d.path) {
-      waypoints = d.path->waypoints();
-      if (d.path_speed_scale > 0.0) scale = d.path_speed_scale;
-    } else {
-      waypoints.push_back(q);
-      const planning::PathPosition at = path->closest_position(q);
-      for (int i = at.segment + 1; i < path->waypoint_count(); ++i) waypoints.push_back(path->waypoint(i));
-      if (d.action == avoidance::Action::kScaleSpeed) scale *= d.speed_factor;
-    }
     try {
-      const planning::JointPath timed(waypoints);
-      const planning::TimeParameterization tp(timed, limits, std::clamp(scale, 1e-3, 1.0));
+      const planning::JointPath timed(motion->waypoints);
+      const planning::TimeParameterization tp(timed, limits, std::clamp(motion->scale, 1e-3, 1.0));
       for (int i = 0; i < timed.waypoint_count(); ++i) {
         point(timed.waypoint(i), time_at_arc_length(tp, timed.arc_length_at_waypoint(i)));
       }
@@ -146,12 +158,32 @@ struct AvoidanceNode::Impl {
     return msg;
   }
 
-  StepAnswer answer(avoidance::Decision d, const plain::Time& stamp, const std::string& trigger, double step_s) {
+  // The streams' setpoint. A period is the joint state's (a frame's step replaces the setpoint of the state's
+  // step); without a usable new state (a bad one, the watchdog) the stream goes on from its last setpoint.
+  void stream_setpoint(const std::optional<Motion>& motion, const plain::Time& stamp, bool state_known, StepAnswer& a) {
+    const auto dof = static_cast<std::size_t>(setup.robot.chain.dof());
+    if (!have_state) {
+      a.stream_velocity.assign(dof, 0.0);
+      return;
+    }
+    const plain::Time& period = state_known ? state_stamp : stamp;
+    const StreamSetpoint sp =
+        stream->next((static_cast<std::uint64_t>(period.sec) << 32) | period.nsec, q,
+                     motion ? &motion->waypoints : nullptr, motion ? motion->scale : 0.0, !state_known);
+    a.stream_position.assign(sp.position.data(), sp.position.data() + sp.position.size());
+    a.stream_velocity.assign(sp.velocity.data(), sp.velocity.data() + sp.velocity.size());
+  }
+
+  // `state_known`: the step is on the newest joint state (false for a bad joint state and the watchdog).
+  StepAnswer answer(avoidance::Decision d, const plain::Time& stamp, const std::string& trigger, double step_s,
+                    bool state_known = true) {
     StepAnswer a;
     a.used_new_frame = new_frame && trigger != "watchdog";
     a.frame_stamp = have_frame ? frame_stamp : plain::Time{};
     a.cycle_s = a.used_new_frame ? frame_cycle_s + step_s : step_s;
-    a.command = command(d, stamp);
+    const std::optional<Motion> motion = motion_of(d);
+    a.command = command(motion, stamp);
+    if (stream) stream_setpoint(motion, stamp, state_known, a);
     a.diagnostics.header.stamp = stamp;
     plain::Diagnostics& status = a.diagnostics;
     status.name = "veer: avoidance";
@@ -261,6 +293,7 @@ struct AvoidanceNode::Impl {
   std::vector<std::string> names;
   planning::JointMotionLimits limits;
   bool learned{false};
+  std::optional<CommandStream> stream;  // with NodeParams::stream
 
   std::optional<perception::CameraModel> camera;
   perception::DepthImage image;
@@ -280,6 +313,7 @@ struct AvoidanceNode::Impl {
 };
 
 AvoidanceNode::AvoidanceNode(const NodeParams& params) : impl_(std::make_unique<Impl>(load_setup(params))) {
+  if (params.stream) impl_->stream.emplace(impl_->limits, params.control_period_s);
   if (params.goal.empty()) return;
   const robot::KinematicChain& chain = impl_->setup.robot.chain;
   const Eigen::VectorXd goal =
@@ -387,7 +421,8 @@ std::string AvoidanceNode::on_joint_state(const plain::JointState& msg, StepAnsw
   const std::string problem = read_joint_state(msg, s.setup.robot.chain, q, qdot);
   if (!problem.empty()) {
     s.faults["joint_states"] = problem;
-    answer = s.answer(Impl::stop_decision(avoidance::Reason::kInvalidState), msg.header.stamp, "joint_states", 0.0);
+    answer =
+        s.answer(Impl::stop_decision(avoidance::Reason::kInvalidState), msg.header.stamp, "joint_states", 0.0, false);
     return problem;
   }
   s.faults.erase("joint_states");
@@ -404,7 +439,7 @@ std::string AvoidanceNode::on_joint_state(const plain::JointState& msg, StepAnsw
 }
 
 StepAnswer AvoidanceNode::stop(const plain::Time& stamp, const std::string& why) {
-  StepAnswer a = impl_->answer(Impl::stop_decision(avoidance::Reason::kStaleData), stamp, "watchdog", 0.0);
+  StepAnswer a = impl_->answer(Impl::stop_decision(avoidance::Reason::kStaleData), stamp, "watchdog", 0.0, false);
   a.diagnostics.values.push_back(value("watchdog", why));
   return a;
 }

@@ -26,6 +26,8 @@ struct NodeParams {
   std::vector<double> goal;           ///< goal configuration (chain order), empty when the task comes on a topic
   std::optional<double> speed_scale;  ///< fraction of the velocity limits for the command's timing
   std::optional<double> camera_timeout_s;  ///< no frame for this long before a joint state's stamp: stop
+  bool stream{false};                      ///< fill StepAnswer's position and velocity streams
+  double control_period_s{0.01};           ///< the streams' period (s, > 0)
 };
 
 /// What RViz shows of a step (base frame, metres; flat x, y, z triples), filled when markers are on.
@@ -46,6 +48,10 @@ struct StepAnswer {
   plain::Time frame_stamp;         ///< stamp of the newest frame (zero when none)
   double cycle_s{0.0};             ///< wall time of the pipeline on that frame plus this step, when used_new_frame
   StepMarkers markers;             ///< see set_markers
+  /// With NodeParams::stream: the setpoint of the period (command_stream.hpp). The position is empty before the
+  /// first joint state (no configuration to hold); the velocity is then zero.
+  std::vector<double> stream_position;
+  std::vector<double> stream_velocity;
 };
 
 /// The avoidance node's state: the robot, the newest frame's obstacles, the task and the controller.

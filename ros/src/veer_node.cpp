@@ -40,6 +40,9 @@ NodeParams load_params(ros::NodeHandle& pn) {
   double x = 0.0;
   if (pn.getParam("speed_scale", x)) p.speed_scale = x;
   if (pn.getParam("camera_timeout", x)) p.camera_timeout_s = x;
+  const std::string output = pn.param<std::string>("output", "trajectory");
+  p.stream = output == "position" || output == "velocity" || output == "baxter";
+  p.control_period_s = 1.0 / pn.param("control_rate", 100.0);
   return p;
 }
 
@@ -58,16 +61,17 @@ class VeerNode {
     frame_hold_s_ = pn.param("frame_hold", 0.02);
     stats_file_ = pn.param<std::string>("stats_file", "");
     const std::string output = pn.param<std::string>("output", "trajectory");
-    if (output != "trajectory" && output != "position" && output != "baxter") {
-      throw InputError("~output: '" + output + "' is not 'trajectory', 'position' or 'baxter'");
+    if (output != "trajectory" && output != "position" && output != "velocity" && output != "baxter") {
+      throw InputError("~output: '" + output + "' is not 'trajectory', 'position', 'velocity' or 'baxter'");
     }
     position_output_ = output == "position";
+    velocity_output_ = output == "velocity";
     baxter_output_ = output == "baxter";
     control_period_s_ = 1.0 / pn.param("control_rate", 100.0);
     if (baxter_output_) {  // the Baxter SDK's joint command topic of one limb
       const std::string side = pn.param<std::string>("baxter_side", "left");
       command_pub_ = nh.advertise<baxter_core_msgs::JointCommand>("/robot/limb/" + side + "/joint_command", 10);
-    } else if (position_output_) {
+    } else if (position_output_ || velocity_output_) {
       command_pub_ = nh.advertise<std_msgs::Float64MultiArray>("command", 10);
     } else {
       command_pub_ = nh.advertise<trajectory_msgs::JointTrajectory>("command", 10);
@@ -221,18 +225,22 @@ class VeerNode {
     publish(node_.stop(from_ros(now), "no joint states"));
   }
 
+  // A position stream (or Baxter's) has no setpoint before the first joint state: nothing is sent then.
   void publish(const StepAnswer& a) {
-    const trajectory_msgs::JointTrajectory command = to_ros(a.command);
     if (baxter_output_) {
-      baxter_core_msgs::JointCommand out;
-      out.mode = baxter_core_msgs::JointCommand::POSITION_MODE;
-      out.names = command.joint_names;
-      out.command = position_setpoint(command).data;
-      command_pub_.publish(out);
-    } else if (position_output_) {
-      command_pub_.publish(position_setpoint(command));
+      if (!a.stream_position.empty()) {
+        baxter_core_msgs::JointCommand out;
+        out.mode = baxter_core_msgs::JointCommand::POSITION_MODE;
+        out.names = a.command.joint_names;
+        out.command = a.stream_position;
+        command_pub_.publish(out);
+      }
+    } else if (position_output_ || velocity_output_) {
+      std_msgs::Float64MultiArray out;
+      out.data = position_output_ ? a.stream_position : a.stream_velocity;
+      if (!out.data.empty()) command_pub_.publish(out);
     } else {
-      command_pub_.publish(command);
+      command_pub_.publish(to_ros(a.command));
     }
     const double latency_s = (ros::Time::now() - to_ros(a.frame_stamp)).toSec();
     diagnostics_pub_.publish(to_ros(a.diagnostics));
@@ -241,25 +249,6 @@ class VeerNode {
       latency_ms_.push_back(latency_s * 1e3);
       cycle_ms_.push_back(a.cycle_s * 1e3);
     }
-  }
-
-  // The configuration one control period along the command (linear between its points): a position stream.
-  std_msgs::Float64MultiArray position_setpoint(const trajectory_msgs::JointTrajectory& traj) const {
-    std_msgs::Float64MultiArray out;
-    const auto& pts = traj.points;
-    std::size_t i = 1;
-    while (i < pts.size() && pts[i].time_from_start.toSec() < control_period_s_) ++i;
-    if (i >= pts.size()) {
-      out.data = pts.back().positions;
-      return out;
-    }
-    const double t0 = pts[i - 1].time_from_start.toSec(), t1 = pts[i].time_from_start.toSec();
-    const double a = t1 > t0 ? std::clamp((control_period_s_ - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
-    out.data.resize(pts[i].positions.size());
-    for (std::size_t j = 0; j < out.data.size(); ++j) {
-      out.data[j] = (1.0 - a) * pts[i - 1].positions[j] + a * pts[i].positions[j];
-    }
-    return out;
   }
 
   void write_stats() const {
@@ -282,6 +271,7 @@ class VeerNode {
   ros::WallTime held_since_;
   double control_period_s_{0.01};
   bool position_output_{false};
+  bool velocity_output_{false};
   bool baxter_output_{false};
   bool watchdog_stopped_{false};
   std::string stats_file_;

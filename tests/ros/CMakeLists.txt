@@ -12,10 +12,10 @@ add_test(NAME ros.faults
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh $<TARGET_FILE_DIR:veer_node> $<TARGET_FILE:veer_ros_fault_driver>
           ${ros_out}/closed_loop/loop.bag ${ros_out}/faults)
 set_tests_properties(ros.faults PROPERTIES LABELS ros TIMEOUT 60 FIXTURES_REQUIRED ros_bag RESOURCE_LOCK ros_cpu)
-add_test(NAME ros.baxter_output
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/baxter_output.sh $<TARGET_FILE_DIR:veer_node>
-          $<TARGET_FILE:veer_ros_fault_driver> ${ros_out}/closed_loop/loop.bag ${ros_out}/baxter)
-set_tests_properties(ros.baxter_output PROPERTIES LABELS ros TIMEOUT 60 FIXTURES_REQUIRED ros_bag RESOURCE_LOCK ros_cpu)
+add_test(NAME ros.outputs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outputs.sh $<TARGET_FILE_DIR:veer_node>
+          $<TARGET_FILE:veer_ros_fault_driver> ${ros_out}/closed_loop/loop.bag ${ros_out}/outputs)
+set_tests_properties(ros.outputs PROPERTIES LABELS ros TIMEOUT 60 FIXTURES_REQUIRED ros_bag RESOURCE_LOCK ros_cpu)
 
 # veer replay-bag's command-line contract: unreadable bags are one-line errors naming the file (exit 2).
 if(VEER_BUILD_APPS)
