@@ -34,3 +34,7 @@ endif()
 find_package(GTest REQUIRED)
 include(GoogleTest)
 veer_add_test(veer_ros_messages_test SOURCES messages_test.cpp DEPS veer_ros_node_core)
+
+# demo.launch's RViz: started with its configuration when there is a display.
+add_test(NAME ros.launch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launch.sh ${PROJECT_SOURCE_DIR}/ros)
+set_tests_properties(ros.launch PROPERTIES LABELS ros TIMEOUT 30)
