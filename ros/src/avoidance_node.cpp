@@ -21,6 +21,7 @@
 #include "veer/robot/forward_kinematics.hpp"
 #include "veer/sim/avoidance_policy.hpp"
 #include "veer/sim/empty_cell.hpp"
+#include "veer/sim/replay.hpp"
 #include "veer/sim/scenario.hpp"
 
 namespace veer::rosnode {
@@ -215,6 +216,7 @@ struct AvoidanceNode::Impl {
                      value("obstacles", have_frame ? std::to_string(set.obstacles.size()) : "0"),
                      value("faults", fault_text.empty() ? "none" : fault_text)};
     if (markers_on) a.markers = markers_of(d);
+    if (replay != nullptr && trigger == "frame") record(d, stamp, a);
     a.action = avoidance::to_string(d.action);
     a.reason = avoidance::to_string(d.reason);
     if (trigger != "watchdog") new_frame = false;
@@ -276,6 +278,22 @@ struct AvoidanceNode::Impl {
     return m;
   }
 
+  // One replay frame of a step on a frame (the hulls only when the frame was used).
+  void record(const avoidance::Decision& d, const plain::Time& stamp, const StepAnswer& a) {
+    sim::ReplayFrame f;
+    f.t_s = stamp.seconds();
+    if (have_state) f.links = arm_shapes();
+    if (a.used_new_frame) {
+      for (const auto& obstacle : set.obstacles) f.hulls.push_back(obstacle.hull_W);
+    }
+    f.closest = d.closest;
+    f.clearance_true = std::numeric_limits<double>::infinity();  // no ground truth in a bag
+    f.decision = d.action;
+    f.reason = d.reason;
+    f.cycle_ms = a.cycle_s * 1e3;
+    replay->push_back(std::move(f));
+  }
+
   static avoidance::Decision stop_decision(avoidance::Reason reason) {
     avoidance::Decision d;
     d.action = avoidance::Action::kStop;
@@ -294,6 +312,7 @@ struct AvoidanceNode::Impl {
   planning::JointMotionLimits limits;
   bool learned{false};
   std::optional<CommandStream> stream;  // with NodeParams::stream
+  std::vector<sim::ReplayFrame>* replay{nullptr};
 
   std::optional<perception::CameraModel> camera;
   perception::DepthImage image;
@@ -332,6 +351,8 @@ const std::vector<std::string>& AvoidanceNode::joint_names() const { return impl
 plain::Time AvoidanceNode::last_state_stamp() const { return impl_->state_stamp; }
 
 void AvoidanceNode::set_markers(bool on) { impl_->markers_on = on; }
+
+void AvoidanceNode::record_replay(std::vector<sim::ReplayFrame>* frames) { impl_->replay = frames; }
 
 void AvoidanceNode::input_fault(const std::string& input, const std::string& problem) {
   impl_->faults[input] = problem;

@@ -10,6 +10,10 @@
 
 #include "plain_messages.hpp"
 
+namespace veer::sim {
+struct ReplayFrame;
+}
+
 namespace veer::rosnode {
 
 /// The node's parameters (docs/ros.md). A scenario gives the robot, static shapes, perception and controller
@@ -88,6 +92,11 @@ class AvoidanceNode {
 
   /// Fill StepAnswer::markers from now on (costs forward kinematics per waypoint and a copy of the hulls).
   void set_markers(bool on);
+
+  /// From now on append to `frames` one replay frame (veer/sim/replay.hpp) per step on a frame: the arm's link
+  /// shapes at the joint state used, the frame's hulls, the closest pair and the decision (t_s: the frame's stamp;
+  /// no ground truth). nullptr stops it. For `veer replay-bag --html`.
+  void record_replay(std::vector<sim::ReplayFrame>* frames);
 
   /// Stamp of the newest joint state used (zero before the first).
   [[nodiscard]] plain::Time last_state_stamp() const;

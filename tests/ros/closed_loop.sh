@@ -2,7 +2,8 @@
 # The default demo closed over ROS: veer_sim_node (the simulated cell: camera, tf, joint states, arm) and
 # veer_node (the controller) on a private roscore. Judged by the simulator's ground truth: no collision, goal
 # reached. Also: image stamp -> command publish latency against the node's in-process cycle time, and
-# `veer replay-bag` on the bag of the run gives the same decisions.
+# `veer replay-bag` on the bag of the run gives the same decisions, and its HTML replay has one frame per decision on
+# a frame, with that decision.
 #   closed_loop.sh BIN_DIR VEER OUT_DIR
 # The camera renders at 128x106 (Kinect V2's field of view) to keep the test short.
 bin=$1 veer=$2 out=$3
@@ -43,5 +44,27 @@ sys.exit(1 if failures else 0)
 PY
 [[ $sim_status -eq 0 ]] || { echo "FAIL: veer_sim_node exit $sim_status"; exit 1; }
 if [[ -n "$veer" ]]; then
-  "$veer" replay-bag "$out/loop.bag" --controller-config "$config" --report "$out/replay.json" || { echo "FAIL: the replay of the bag differs"; exit 1; }
+  rm -f "$out/replay.html"
+  "$veer" replay-bag "$out/loop.bag" --controller-config "$config" --report "$out/replay.json" --html "$out/replay.html" ||
+    { echo "FAIL: the replay of the bag differs"; exit 1; }
+  python3 - "$out/replay.json" "$out/replay.html" <<'PY'
+import json, re, sys
+live = json.load(open(sys.argv[1]))["live_frame_decisions"]
+page = open(sys.argv[2]).read()
+found = re.search(r'<script type="application/json" id="veer-replay">(.*?)</script>', page, re.S)
+if not found: sys.exit("FAIL: no veer-replay JSON in the HTML replay")
+replay = json.loads(found.group(1))
+frames = replay["frames"]
+decisions = [f["decision"] for f in frames]
+times = [f["t"] for f in frames]
+print(f"HTML replay: {len(frames)} frames, {sum(1 for f in frames if f['hulls'])} with hulls; "
+      f"{len(live)} live decisions on frames")
+failures = []
+if replay["format"] != "veer-replay": failures.append("not a veer-replay")
+if decisions != live: failures.append("the frames' decisions are not the live decisions on frames")
+if times != sorted(times): failures.append("frame times go backwards")
+if not all(f["links"] for f in frames): failures.append("a frame without the arm")
+for f in failures: print("FAIL:", f)
+sys.exit(1 if failures else 0)
+PY
 fi
