@@ -98,32 +98,48 @@ class PoseArray {
   // -1: one pose for every pair.
   [[nodiscard]] py::ssize_t count() const { return count_; }
 
-  // Pose i, checked by the library's rule for a rigid pose; throws veer::InputError naming "what[i]".
-  void read(py::ssize_t i, PlacedShape& placed) const {
+  // Checks every pose by the library's rule for a rigid pose (geometry::validate of a PlacedShape: finite, last row
+  // [0, 0, 0, 1], |R^T R - I| <= 1e-6, det R > 0; a finite position and a quaternion of unit norm make one); throws
+  // veer::InputError naming "what[i]". One pass before the queries, so that their loop only reads the poses.
+  void check() const {
+    for (py::ssize_t i = 0; i < count_; ++i) {
+      const double* v = array_.data() + i * stride_;
+      if (!matrix_) {
+        if (!io::unit_quaternion_xyzw(Eigen::Vector4d(v[3], v[4], v[5], v[6]))) {
+          fail(i, "quaternion [qx, qy, qz, qw] is not finite or not of unit norm");
+        }
+        if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) fail(i, "position is not finite");
+        continue;
+      }
+      const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> X(v);
+      if (!X.allFinite()) fail(i, "pose is not finite");
+      if (v[12] != 0.0 || v[13] != 0.0 || v[14] != 0.0 || v[15] != 1.0) fail(i, "last row must be [0, 0, 0, 1]");
+      // |R^T R - I| (Frobenius) and det R = c0 . (c1 x c2), written out: Eigen's 3x3 product of a row-major block
+      // is not inlined, and this check runs once per pose.
+      const auto column = [v](int c) { return Eigen::Vector3d(v[c], v[4 + c], v[8 + c]); };
+      const Eigen::Vector3d c0 = column(0), c1 = column(1), c2 = column(2);
+      const double d00 = c0.dot(c0) - 1.0, d11 = c1.dot(c1) - 1.0, d22 = c2.dot(c2) - 1.0;
+      const double d01 = c0.dot(c1), d02 = c0.dot(c2), d12 = c1.dot(c2);
+      const double error =
+          std::sqrt(d00 * d00 + d11 * d11 + d22 * d22 + 2.0 * (d01 * d01 + d02 * d02 + d12 * d12));
+      if (!(error <= 1e-6) || c0.dot(c1.cross(c2)) < 0.0) {
+        fail(i, "pose rotation is not a rotation (orthonormality error " + std::to_string(error) + ")");
+      }
+    }
+  }
+
+  // Pose i of a checked array (or the single pose) into `X`.
+  void read(py::ssize_t i, Eigen::Isometry3d& X) const {
     if (count_ < 0) {
-      placed.X_WS = single_;
+      X = single_;
       return;
     }
     const double* v = array_.data() + i * stride_;
     if (matrix_) {
-      placed.X_WS.matrix() = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(v);
-      if (!placed.X_WS.matrix().allFinite()) fail(i, "pose is not finite");
-      if (placed.X_WS.matrix().row(3) != Eigen::RowVector4d(0, 0, 0, 1)) fail(i, "last row must be [0, 0, 0, 1]");
+      X.matrix() = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(v);
     } else {
-      const auto q = io::unit_quaternion_xyzw(Eigen::Vector4d(v[3], v[4], v[5], v[6]));
-      if (!q) fail(i, "quaternion [qx, qy, qz, qw] is not finite or not of unit norm");
-      placed.X_WS.linear() = q->toRotationMatrix();
-      placed.X_WS.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
-      if (!placed.X_WS.translation().allFinite()) fail(i, "position is not finite");
-      return;  // a finite position and a unit quaternion make a rigid pose
-    }
-    // The library's rule for a rigid pose, on a probe shape: the shapes themselves were checked when they were
-    // made (validating a polytope again would scan its vertices for every pose).
-    probe_.X_WS = placed.X_WS;
-    try {
-      geometry::validate(probe_, "");
-    } catch (const InputError& e) {
-      fail(i, e.what());
+      X.linear() = io::unit_quaternion_xyzw(Eigen::Vector4d(v[3], v[4], v[5], v[6]))->toRotationMatrix();
+      X.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
     }
   }
 
@@ -138,7 +154,6 @@ class PoseArray {
   py::ssize_t stride_{0};
   bool matrix_{false};
   Eigen::Isometry3d single_{Eigen::Isometry3d::Identity()};
-  mutable PlacedShape probe_{geometry::Sphere{1.0}, Eigen::Isometry3d::Identity(), 0.0};
 };
 
 py::dict distance_many(const ShapeHandle& a, const ShapeHandle& b, const py::handle& poses_a, const py::handle& poses_b,
@@ -168,10 +183,14 @@ py::dict distance_many(const ShapeHandle& a, const ShapeHandle& b, const py::han
     // The poses are read from the caller's arrays while the GIL is released: the arrays are kept alive by
     // PoseArray; a caller that writes to them from another thread meanwhile gets what it wrote.
     py::gil_scoped_release release;
+    pa.check();
+    pb.check();
+    pa.read(0, placed_a.X_WS);  // a single pose is set once
+    pb.read(0, placed_b.X_WS);
     DistanceCache cache;
     for (py::ssize_t i = 0; i < n; ++i) {
-      pa.read(i, placed_a);
-      pb.read(i, placed_b);
+      if (pa.count() >= 0) pa.read(i, placed_a.X_WS);
+      if (pb.count() >= 0) pb.read(i, placed_b.X_WS);
       if (!warm_start) cache.reset();
       const DistanceResult r = geometry::distance(placed_a, placed_b, options, cache);
       d[i] = r.distance;

@@ -187,6 +187,30 @@ def test_distance_many_refuses_bad_poses(poses, message):
         veer.distance_many(veer.Sphere(0.1), veer.Sphere(0.1), np.eye(4), poses)
 
 
+def test_distance_many_checks_poses_by_the_library_rule():
+    """distance_many's own pass over the poses accepts and refuses the rotations Pose.from_matrix does (the
+    library's geometry::validate): off unit length, a reflection, and rounding just inside the tolerance."""
+    turned = veer.Pose([0.3, 0.0, 0.0], [0.0, 0.0, np.sin(0.2), np.cos(0.2)]).matrix
+    cases = [np.diag([1.0, 1.0, 1.001, 1.0]), np.diag([1.0, 1.0, -1.0, 1.0]), turned + 1e-9 * np.eye(4) * [1, 1, 1, 0],
+             turned + 1e-5 * np.eye(4) * [1, 1, 1, 0]]
+    verdicts = []
+    for m in cases:
+        try:
+            veer.Pose.from_matrix(m)
+            library = True
+        except ValueError:
+            library = False
+        try:
+            veer.distance_many(veer.Sphere(0.1), veer.Sphere(0.1), np.eye(4), np.array([np.eye(4), m]))
+            many = True
+        except ValueError as e:
+            assert "poses_b[1]: pose rotation is not a rotation" in str(e)
+            many = False
+        assert many == library, m
+        verdicts.append(many)
+    assert verdicts == [False, False, True, False]
+
+
 def test_distance_many_refuses_mismatched_counts():
     with pytest.raises(ValueError, match="poses_a has 2 poses, poses_b 3"):
         veer.distance_many(veer.Sphere(0.1), veer.Sphere(0.1), np.tile(np.eye(4), (2, 1, 1)),
