@@ -100,6 +100,13 @@ def time_many(a, b, poses_b):
     start = time.perf_counter()
     veer.distance_many(a, b, np.eye(4), poses_b)
     return time.perf_counter() - start
+
+outs = {}
+def time_many_out(a, b, poses_b):
+    out = outs.setdefault(len(poses_b), veer.distance_many(a, b, np.eye(4), poses_b))
+    start = time.perf_counter()
+    veer.distance_many(a, b, np.eye(4), poses_b, out=out)
+    return time.perf_counter() - start
 )",
              d);
     return d;
@@ -148,12 +155,13 @@ void BM_CppMany(benchmark::State& state, const Pair& pair) {
   }
 }
 
-// `sweep`: the poses as (N, 4, 4) matrices (checked for rigidity one by one) or as (N, 7) [x, y, z, qx, qy, qz, qw].
-void BM_PythonMany(benchmark::State& state, const Pair& pair, const char* sweep) {
+// `sweep`: the poses as (N, 4, 4) matrices (checked for rigidity one by one) or as (N, 7) [x, y, z, qx, qy, qz, qw];
+// `timer`: time_many (new result arrays) or time_many_out (the arrays of an earlier call, out=).
+void BM_PythonMany(benchmark::State& state, const Pair& pair, const char* sweep, const char* timer) {
   py::dict& ns = python();
   const py::object a = py::eval(pair.python_a, ns);
   const py::object b = py::eval(pair.python_b, ns);
-  const py::object time_many = ns["time_many"];
+  const py::object time_many = ns[timer];
   const py::object poses = ns[sweep];
   for (auto _ : state) state.SetIterationTime(time_many(a, b, poses).cast<double>() / kSweepPoses);
 }
@@ -173,11 +181,16 @@ const int kRegistered = [] {
     benchmark::RegisterBenchmark(("python_distance_many/" + name + "/cpp").c_str(), BM_CppMany, pair)
         ->UseManualTime()
         ->Iterations(kIterations);
-    benchmark::RegisterBenchmark(("python_distance_many/" + name + "/python").c_str(), BM_PythonMany, pair, "sweep")
+    benchmark::RegisterBenchmark(("python_distance_many/" + name + "/python").c_str(), BM_PythonMany, pair, "sweep",
+                                 "time_many")
         ->UseManualTime()
         ->Iterations(kIterations);
     benchmark::RegisterBenchmark(("python_distance_many/" + name + "/python_xyzw").c_str(), BM_PythonMany, pair,
-                                 "sweep_xyzw")
+                                 "sweep_xyzw", "time_many")
+        ->UseManualTime()
+        ->Iterations(kIterations);
+    benchmark::RegisterBenchmark(("python_distance_many/" + name + "/python_out").c_str(), BM_PythonMany, pair, "sweep",
+                                 "time_many_out")
         ->UseManualTime()
         ->Iterations(kIterations);
   }

@@ -2,6 +2,7 @@
 // at a time (distance) or over arrays of poses (distance_many).
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -120,8 +121,7 @@ class PoseArray {
       const Eigen::Vector3d c0 = column(0), c1 = column(1), c2 = column(2);
       const double d00 = c0.dot(c0) - 1.0, d11 = c1.dot(c1) - 1.0, d22 = c2.dot(c2) - 1.0;
       const double d01 = c0.dot(c1), d02 = c0.dot(c2), d12 = c1.dot(c2);
-      const double error =
-          std::sqrt(d00 * d00 + d11 * d11 + d22 * d22 + 2.0 * (d01 * d01 + d02 * d02 + d12 * d12));
+      const double error = std::sqrt(d00 * d00 + d11 * d11 + d22 * d22 + 2.0 * (d01 * d01 + d02 * d02 + d12 * d12));
       if (!(error <= 1e-6) || c0.dot(c1.cross(c2)) < 0.0) {
         fail(i, "pose rotation is not a rotation (orthonormality error " + std::to_string(error) + ")");
       }
@@ -156,8 +156,35 @@ class PoseArray {
   Eigen::Isometry3d single_{Eigen::Isometry3d::Identity()};
 };
 
+// An output array of distance_many: new, or out[key] of an earlier call when `out` is given (the right dtype, shape
+// (n,) or (n, 3), C-contiguous and writeable), so that a loop of calls reuses its arrays.
+template <class T>
+py::array_t<T> output(const py::object& out, const char* key, py::ssize_t n, py::ssize_t columns) {
+  const std::vector<py::ssize_t> shape =
+      columns == 0 ? std::vector<py::ssize_t>{n} : std::vector<py::ssize_t>{n, columns};
+  if (out.is_none()) return py::array_t<T>(shape);
+  const std::string what = std::string("out['") + key + "']";
+  if (!py::isinstance<py::dict>(out) || !out.contains(key)) {
+    throw InputError(std::string("out: need the dict of an earlier distance_many call, with '") + key + "'");
+  }
+  const py::object value = out[key];
+  if (!py::isinstance<py::array>(value)) throw InputError(what + ": need a numpy array");
+  const auto array = py::reinterpret_borrow<py::array>(value);
+  require_dtype(array, py::dtype::of<T>(), what);
+  const auto flags = py::detail::array_proxy(array.ptr())->flags;
+  const bool writeable = (flags & py::detail::npy_api::NPY_ARRAY_WRITEABLE_) != 0;
+  const bool contiguous = (flags & py::detail::npy_api::NPY_ARRAY_C_CONTIGUOUS_) != 0;
+  if (array.ndim() != static_cast<py::ssize_t>(shape.size()) ||
+      !std::equal(shape.begin(), shape.end(), array.shape()) || !writeable || !contiguous) {
+    throw InputError(what + ": need a writeable C-contiguous array of shape (" + std::to_string(n) +
+                     (columns == 0 ? ",)" : ", " + std::to_string(columns) + ")"));
+  }
+  return py::reinterpret_borrow<py::array_t<T>>(array);
+}
+
 py::dict distance_many(const ShapeHandle& a, const ShapeHandle& b, const py::handle& poses_a, const py::handle& poses_b,
-                       double margin_a, double margin_b, const DistanceOptions& options, bool warm_start) {
+                       double margin_a, double margin_b, const DistanceOptions& options, bool warm_start,
+                       const py::object& out) {
   const PoseArray pa(poses_a, "poses_a");
   const PoseArray pb(poses_b, "poses_b");
   if (pa.count() >= 0 && pb.count() >= 0 && pa.count() != pb.count()) {
@@ -166,10 +193,15 @@ py::dict distance_many(const ShapeHandle& a, const ShapeHandle& b, const py::han
   const py::ssize_t n = std::max<py::ssize_t>({pa.count(), pb.count(), pa.count() < 0 && pb.count() < 0 ? 1 : 0});
   PlacedShape placed_a{a.shape, Eigen::Isometry3d::Identity(), margin_of(margin_a, "margin_a")};
   PlacedShape placed_b{b.shape, Eigen::Isometry3d::Identity(), margin_of(margin_b, "margin_b")};
-  py::array_t<double> distance(n), lower(n), upper(n);
-  py::array_t<double> p_a({n, py::ssize_t{3}}), p_b({n, py::ssize_t{3}}), normal({n, py::ssize_t{3}});
-  py::array_t<std::uint8_t> status(n);
-  py::array_t<std::int32_t> iterations(n), penetration_iterations(n);
+  auto distance = output<double>(out, "distance", n, 0);
+  auto lower = output<double>(out, "lower_bound", n, 0);
+  auto upper = output<double>(out, "upper_bound", n, 0);
+  auto p_a = output<double>(out, "p_a", n, 3);
+  auto p_b = output<double>(out, "p_b", n, 3);
+  auto normal = output<double>(out, "normal", n, 3);
+  auto status = output<std::uint8_t>(out, "status", n, 0);
+  auto iterations = output<std::int32_t>(out, "iterations", n, 0);
+  auto penetration_iterations = output<std::int32_t>(out, "penetration_iterations", n, 0);
   double* d = distance.mutable_data();
   double* lo = lower.mutable_data();
   double* up = upper.mutable_data();
@@ -204,17 +236,17 @@ py::dict distance_many(const ShapeHandle& a, const ShapeHandle& b, const py::han
       pit[i] = r.penetration_iterations;
     }
   }
-  py::dict out;
-  out["distance"] = distance;
-  out["lower_bound"] = lower;
-  out["upper_bound"] = upper;
-  out["p_a"] = p_a;
-  out["p_b"] = p_b;
-  out["normal"] = normal;
-  out["status"] = status;
-  out["iterations"] = iterations;
-  out["penetration_iterations"] = penetration_iterations;
-  return out;
+  py::dict result;
+  result["distance"] = distance;
+  result["lower_bound"] = lower;
+  result["upper_bound"] = upper;
+  result["p_a"] = p_a;
+  result["p_b"] = p_b;
+  result["normal"] = normal;
+  result["status"] = status;
+  result["iterations"] = iterations;
+  result["penetration_iterations"] = penetration_iterations;
+  return result;
 }
 
 }  // namespace
@@ -445,14 +477,15 @@ void bind_geometry(py::module_& m) {
 
   m.def("distance_many", &distance_many, py::arg("a"), py::arg("b"), py::arg("poses_a"), py::arg("poses_b"),
         py::arg("margin_a") = 0.0, py::arg("margin_b") = 0.0, py::arg("options") = DistanceOptions{},
-        py::arg("warm_start") = true,
+        py::arg("warm_start") = true, py::arg("out") = py::none(),
         "Distances between shape `a` at poses_a[i] and shape `b` at poses_b[i] for every i, in C++ with the GIL "
         "released. Poses: (N, 4, 4) or (N, 7) [x, y, z, qx, qy, qz, qw] float64 arrays, or one pose for every "
         "pair. Returns a dict of arrays: distance, lower_bound, upper_bound (N,), p_a, p_b, normal (N, 3), "
         "status (N,) uint8 (index into DISTANCE_STATUS), iterations and penetration_iterations (N,). With warm_start "
         "each "
-        "query starts from the previous one's simplex (a sequence of nearby poses). Raises ValueError naming "
-        "the pose for a non-finite or non-rigid pose.");
+        "query starts from the previous one's simplex (a sequence of nearby poses). `out`: the dict of an earlier "
+        "call with as many pairs, whose arrays are written over and returned (no new arrays). Raises ValueError "
+        "naming the pose for a non-finite or non-rigid pose, or the array of `out` that does not fit.");
 
   py::tuple names(6);
   for (int s = 0; s < 6; ++s) names[s] = geometry::to_string(static_cast<DistanceStatus>(s));

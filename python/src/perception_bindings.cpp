@@ -22,6 +22,7 @@ namespace {
 
 using perception::CameraModel;
 using perception::DepthImage;
+using perception::DepthImageView;
 using perception::Obstacle;
 using perception::ObstaclePipeline;
 using perception::ObstacleSet;
@@ -34,11 +35,12 @@ std::string dims(const py::array& a) {
   return s + (a.ndim() == 1 ? ",)" : ")");
 }
 
-// A depth frame from a DepthImage or an (H, W) numpy array: uint16 values of `metres_per_unit` (0 = no return),
-// copied into `buffer`, or float32 metres (NaN or Inf = no return) converted to millimetres by the simulator's
-// rule (sim::to_millimetres). Returns the image to use: `buffer` or the DepthImage itself.
-const DepthImage& depth_frame(const py::handle& depth, double metres_per_unit, DepthImage& buffer,
-                              const std::string& what) {
+// A depth frame from a DepthImage or an (H, W) numpy array, as the view the pipeline reads: a DepthImage and a
+// C-contiguous uint16 array (values of `metres_per_unit`, 0 = no return) in place, without a copy (the caller's
+// `depth` keeps them alive for the call); float32 metres (NaN or Inf = no return) converted into `buffer` by the
+// simulator's rule (sim::to_millimetres), the pipeline working in integer depth units.
+DepthImageView depth_frame(const py::handle& depth, double metres_per_unit, DepthImage& buffer,
+                           const std::string& what) {
   if (py::isinstance<DepthImage>(depth)) return depth.cast<const DepthImage&>();
   if (!py::isinstance<py::array>(depth)) throw InputError(what + ": need a numpy array or a veer.DepthImage");
   const auto array = py::reinterpret_borrow<py::array>(depth);
@@ -49,13 +51,15 @@ const DepthImage& depth_frame(const py::handle& depth, double metres_per_unit, D
     if (!std::isfinite(metres_per_unit) || !(metres_per_unit > 0.0)) {
       throw InputError(what + ": metres_per_unit " + std::to_string(metres_per_unit) + ", need a finite value > 0");
     }
-    const auto pixels = py::array_t<std::uint16_t, py::array::c_style>::ensure(array);
-    buffer.width = width;
-    buffer.height = height;
-    buffer.metres_per_unit = metres_per_unit;
-    buffer.pixels.resize(static_cast<std::size_t>(pixels.size()));
-    std::memcpy(buffer.pixels.data(), pixels.data(), buffer.pixels.size() * sizeof(std::uint16_t));
-    return buffer;
+    const auto flags = py::detail::array_proxy(array.ptr())->flags;
+    if ((flags & py::detail::npy_api::NPY_ARRAY_C_CONTIGUOUS_) == 0 ||
+        (flags & py::detail::npy_api::NPY_ARRAY_ALIGNED_) == 0) {
+      throw InputError(what +
+                       ": a uint16 frame is read in place and must be C-contiguous and aligned "
+                       "(numpy.ascontiguousarray makes a copy that is)");
+    }
+    const auto* pixels = static_cast<const std::uint16_t*>(array.data());
+    return {width, height, {pixels, static_cast<std::size_t>(array.size())}, metres_per_unit};
   }
   if (array.dtype().equal(py::dtype::of<float>())) {
     const auto metres = py::array_t<float, py::array::c_style>::ensure(array);
@@ -67,7 +71,7 @@ const DepthImage& depth_frame(const py::handle& depth, double metres_per_unit, D
                    ", need uint16 (depth units) or float32 (metres)");
 }
 
-void require_camera_size(const DepthImage& image, const CameraModel& camera, const std::string& what) {
+void require_camera_size(DepthImageView image, const CameraModel& camera, const std::string& what) {
   if (image.width != camera.width || image.height != camera.height) {
     throw InputError(what + ": " + std::to_string(image.height) + " x " + std::to_string(image.width) +
                      " pixels (rows x columns), the camera has " + std::to_string(camera.height) + " x " +
@@ -146,11 +150,12 @@ py::dict counts_of(const perception::FrameCounts& c) {
   return d;
 }
 
-// The pipeline with the depth buffer a numpy frame is copied into (reused frame after frame).
+// The pipeline with the depth buffer a float32 frame is converted into (reused frame after frame).
 struct PipelineHandle {
   explicit PipelineHandle(const PipelineParams& params) : pipeline(params) {}
   ObstaclePipeline pipeline;
   DepthImage buffer;
+  std::uintptr_t last_pixels{0};  // where the last depth frame's pixels were read
 };
 
 }  // namespace
@@ -241,7 +246,12 @@ void bind_perception(py::module_& m) {
                  !py::reinterpret_borrow<py::array>(pixels).dtype().equal(py::dtype::of<std::uint16_t>())) {
                throw InputError("DepthImage: pixels: need a (height, width) uint16 numpy array");
              }
-             (void)depth_frame(pixels, metres_per_unit, image, "DepthImage: pixels");
+             const auto contiguous = py::array_t<std::uint16_t, py::array::c_style>::ensure(pixels);
+             const DepthImageView view = depth_frame(contiguous, metres_per_unit, image, "DepthImage: pixels");
+             image.width = view.width;
+             image.height = view.height;
+             image.metres_per_unit = view.metres_per_unit;
+             image.pixels.assign(view.pixels.begin(), view.pixels.end());
              return image;
            }),
            py::arg("pixels"), py::arg("metres_per_unit") = 0.001, "An image of a copy of `pixels`.")
@@ -341,7 +351,7 @@ void bind_perception(py::module_& m) {
           "learn_static",
           [](PipelineHandle& p, const py::handle& depth, const CameraModel& camera, const py::handle& pose,
              double metres_per_unit) {
-            const DepthImage& image = depth_frame(depth, metres_per_unit, p.buffer, "learn_static: depth");
+            const DepthImageView image = depth_frame(depth, metres_per_unit, p.buffer, "learn_static: depth");
             require_camera_size(image, camera, "learn_static: depth");
             const Eigen::Isometry3d X_WC = pose_from(pose, "learn_static: camera_pose");
             py::gil_scoped_release release;
@@ -350,14 +360,19 @@ void bind_perception(py::module_& m) {
           py::arg("depth"), py::arg("camera"), py::arg("camera_pose"), py::arg("metres_per_unit") = 0.001,
           "Learns the static scene from a depth frame of the empty cell (as process()).")
       .def_property_readonly(
+          "last_frame_address", [](const PipelineHandle& p) { return p.last_pixels; },
+          "Address of the pixels the last process() read: the numpy array's own data for a uint16 frame (no copy), "
+          "the pipeline's conversion buffer for a float32 one; 0 before the first frame.")
+      .def_property_readonly(
           "static_voxel_count", [](const PipelineHandle& p) { return p.pipeline.static_voxel_count(); },
           "Learned background voxels.")
       .def(
           "process",
           [](PipelineHandle& p, const py::handle& depth, const CameraModel& camera, const py::handle& pose,
              const py::handle& robot, double timestamp, double metres_per_unit) {
-            const DepthImage& image = depth_frame(depth, metres_per_unit, p.buffer, "process: depth");
+            const DepthImageView image = depth_frame(depth, metres_per_unit, p.buffer, "process: depth");
             require_camera_size(image, camera, "process: depth");
+            p.last_pixels = reinterpret_cast<std::uintptr_t>(image.pixels.data());
             const Eigen::Isometry3d X_WC = pose_from(pose, "process: camera_pose");
             const auto robot_W = shapes_of(robot, "process: robot");
             auto out = std::make_unique<ObstacleSet>();
@@ -370,8 +385,9 @@ void bind_perception(py::module_& m) {
           py::arg("depth"), py::arg("camera"), py::arg("camera_pose"), py::arg("robot") = py::list(),
           py::arg("timestamp") = 0.0, py::arg("metres_per_unit") = 0.001,
           "Obstacles of one depth frame: `depth` is a veer.DepthImage or an (height, width) numpy array, uint16 "
-          "in units of metres_per_unit (0 = no return; copied into a reused buffer) or float32 metres (NaN = no "
-          "return; rounded to millimetres). `robot`: the arm's link shapes (world) whose points are removed. "
+          "in units of metres_per_unit (0 = no return; read in place, without a copy: it must be C-contiguous and "
+          "must not change during the call) or float32 metres (NaN = no return; rounded to millimetres into a "
+          "reused buffer). `robot`: the arm's link shapes (world) whose points are removed. "
           "Raises ValueError for a wrong dtype or an image that does not match the camera; otherwise the "
           "outcome is the set's status. Releases the GIL.")
       .def(

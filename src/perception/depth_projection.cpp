@@ -7,13 +7,13 @@
 
 namespace veer::perception {
 
-bool projectable(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC) {
+bool projectable(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC) {
   return image.width == camera.width && image.height == camera.height && image.width > 0 && image.height > 0 &&
          image.pixels.size() == static_cast<std::size_t>(image.width) * image.height && image.metres_per_unit > 0.0 &&
          std::isfinite(image.metres_per_unit) && X_WC.matrix().allFinite();
 }
 
-void require_projectable(const DepthImage& image, const CameraModel& camera, const std::string& where) {
+void require_projectable(DepthImageView image, const CameraModel& camera, const std::string& where) {
   camera.validate(where);
   if (image.width != camera.width || image.height != camera.height ||
       image.pixels.size() != static_cast<std::size_t>(image.width) * image.height) {

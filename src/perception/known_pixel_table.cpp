@@ -15,14 +15,14 @@ constexpr int kMaxRun = 2048;
 
 }  // namespace
 
-bool KnownPixelTable::matches(const DepthImage& image, const CameraModel& c, const Eigen::Isometry3d& X_WC) const {
+bool KnownPixelTable::matches(DepthImageView image, const CameraModel& c, const Eigen::Isometry3d& X_WC) const {
   return !pixels_.empty() && image.metres_per_unit == metres_per_unit_ && c.width == camera_.width &&
          c.height == camera_.height && c.fx == camera_.fx && c.fy == camera_.fy && c.cx == camera_.cx &&
          c.cy == camera_.cy && c.min_depth == camera_.min_depth && c.max_depth == camera_.max_depth &&
          X_WC.matrix() == X_WC_;
 }
 
-void KnownPixelTable::build(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
+void KnownPixelTable::build(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
                             const Eigen::AlignedBox3d& crop_W, double inverse_resolution,
                             const StaticBackground& background) {
   const double scale = image.metres_per_unit;

@@ -44,7 +44,7 @@ void ObstaclePipeline::add_static_shapes(std::span<const geometry::PlacedShape> 
   background_.add_shapes(shapes_W);
 }
 
-void ObstaclePipeline::learn_static(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC) {
+void ObstaclePipeline::learn_static(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC) {
   require_projectable(image, camera, "learn_static");
   FrameCounts counts;
   projection_.for_each_point(image, camera, X_WC, nullptr, counts,
@@ -119,7 +119,7 @@ bool ObstaclePipeline::accept_timestamp(double timestamp_s) {
   return true;
 }
 
-FrameStatus ObstaclePipeline::prepare(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
+FrameStatus ObstaclePipeline::prepare(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
                                       std::span<const geometry::PlacedShape> robot_W, double timestamp_s,
                                       ObstacleSet& out) {
   begin_frame(timestamp_s, out);
@@ -200,7 +200,7 @@ FrameStatus ObstaclePipeline::build_hulls(ObstacleSet& out) {
   return out.status;
 }
 
-FrameStatus ObstaclePipeline::process(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
+FrameStatus ObstaclePipeline::process(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
                                       std::span<const geometry::PlacedShape> robot_W, double timestamp_s,
                                       ObstacleSet& out) {
   if (prepare(image, camera, X_WC, robot_W, timestamp_s, out) != FrameStatus::kOk) return out.status;

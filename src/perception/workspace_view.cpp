@@ -5,14 +5,14 @@
 
 namespace veer::perception {
 
-bool WorkspaceView::matches(const DepthImage& image, const CameraModel& c, const Eigen::Isometry3d& X_WC) const {
+bool WorkspaceView::matches(DepthImageView image, const CameraModel& c, const Eigen::Isometry3d& X_WC) const {
   return !entry_.empty() && entry_.size() == image.pixels.size() && image.metres_per_unit == metres_per_unit_ &&
          c.width == camera_.width && c.height == camera_.height && c.fx == camera_.fx && c.fy == camera_.fy &&
          c.cx == camera_.cx && c.cy == camera_.cy && c.min_depth == camera_.min_depth &&
          c.max_depth == camera_.max_depth && X_WC.matrix() == X_WC_;
 }
 
-void WorkspaceView::build(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC) {
+void WorkspaceView::build(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC) {
   const double scale = image.metres_per_unit;
   camera_ = camera;
   X_WC_ = X_WC.matrix();
@@ -48,7 +48,7 @@ void WorkspaceView::build(const DepthImage& image, const CameraModel& camera, co
   }
 }
 
-void WorkspaceView::learn_empty(const DepthImage& empty) {
+void WorkspaceView::learn_empty(DepthImageView empty) {
   for (std::size_t i = 0; i < entry_.size() && i < empty.pixels.size(); ++i) {
     const int d = empty.pixels[i];
     if (entry_[i] != 0 && (d < entry_[i] || d > max_depth_units_)) {
@@ -59,7 +59,7 @@ void WorkspaceView::learn_empty(const DepthImage& empty) {
   }
 }
 
-Blindness WorkspaceView::measure(const DepthImage& image) const {
+Blindness WorkspaceView::measure(DepthImageView image) const {
   Blindness b;
   b.workspace_pixels = monitored_;
   const std::uint16_t* pixel = image.pixels.data();

@@ -211,6 +211,26 @@ def test_distance_many_checks_poses_by_the_library_rule():
     assert verdicts == [False, False, True, False]
 
 
+def test_distance_many_writes_into_out():
+    """out= reuses the arrays of an earlier call: the same objects come back holding a fresh call's answer."""
+    poses = np.array([veer.Pose([x, 0.05, 0.0]).matrix for x in np.linspace(0.5, 0.1, 20)])
+    a, b = veer.Cylinder(0.06, 0.35), veer.Box([0.2, 0.3, 0.4])
+    fresh = veer.distance_many(a, b, np.eye(4), poses)
+    out = veer.distance_many(a, b, np.eye(4), poses[::-1].copy())
+    arrays = {k: id(v) for k, v in out.items()}
+    again = veer.distance_many(a, b, np.eye(4), poses, out=out)
+    assert {k: id(v) for k, v in again.items()} == arrays
+    for key, value in fresh.items():
+        np.testing.assert_array_equal(again[key], value)
+    with pytest.raises(ValueError, match=r"out\['distance'\]: need a writeable C-contiguous array of shape \(19,\)"):
+        veer.distance_many(a, b, np.eye(4), poses[:19], out=out)
+    with pytest.raises(ValueError, match="out: need the dict of an earlier distance_many call"):
+        veer.distance_many(a, b, np.eye(4), poses, out={"distance": out["distance"]})
+    bad = dict(out, status=out["status"].astype(np.int64))
+    with pytest.raises(ValueError, match=r"out\['status'\]: dtype int64, need uint8"):
+        veer.distance_many(a, b, np.eye(4), poses, out=bad)
+
+
 def test_distance_many_refuses_mismatched_counts():
     with pytest.raises(ValueError, match="poses_a has 2 poses, poses_b 3"):
         veer.distance_many(veer.Sphere(0.1), veer.Sphere(0.1), np.tile(np.eye(4), (2, 1, 1)),

@@ -91,6 +91,23 @@ def test_depth_png_matches_the_cli(tmp_path, cli):
     assert_same_obstacles(pipeline.process(depth, camera, veer.Pose()), expected)
 
 
+def test_uint16_depth_is_read_in_place():
+    """A C-contiguous uint16 frame is read where numpy keeps it; a float32 one goes through the conversion buffer."""
+    depth = synthetic_depth()
+    camera = veer.CameraModel.kinect_v2()
+    pipeline = veer.ObstaclePipeline(open_cell_params())
+    assert pipeline.last_frame_address == 0
+    in_place = pipeline.process(depth, camera, veer.Pose())
+    assert pipeline.last_frame_address == depth.__array_interface__["data"][0]
+    image = veer.DepthImage(depth)  # a copy
+    copied = pipeline.process(image, camera, veer.Pose())
+    assert pipeline.last_frame_address == image.pixels.__array_interface__["data"][0] != depth.ctypes.data
+    assert in_place.counts == copied.counts and len(in_place) == len(copied) == 2
+    metres = np.where(depth > 0, depth / 1000.0, np.nan).astype(np.float32)
+    pipeline.process(metres, camera, veer.Pose())
+    assert pipeline.last_frame_address not in (0, metres.ctypes.data, depth.ctypes.data)
+
+
 def test_float_depth_is_rounded_to_millimetres():
     depth = synthetic_depth()
     metres = np.where(depth > 0, depth / 1000.0, np.nan).astype(np.float32)
@@ -127,6 +144,8 @@ def test_static_learning_removes_the_background():
     (np.zeros((424, 512), dtype=np.float64), "dtype float64, need uint16"),
     (np.zeros((424, 511), dtype=np.uint16), "424 x 511 pixels"),
     (np.zeros((424 * 512,), dtype=np.uint16), r"need \(height, width\)"),
+    (np.asfortranarray(np.zeros((424, 512), dtype=np.uint16)), "must be C-contiguous"),
+    (np.zeros((424, 1024), dtype=np.uint16)[:, ::2], "must be C-contiguous"),
     ([[0, 1]], "numpy array"),
 ])
 def test_bad_depth_frames_are_refused(depth, message):

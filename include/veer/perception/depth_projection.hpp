@@ -23,11 +23,11 @@ namespace veer::perception {
 /// True when `image` can be projected with `camera` from pose X_WC: its size is the camera's (and
 /// positive), it holds width x height pixels, its depth scale is positive and finite, the pose is
 /// finite.
-[[nodiscard]] bool projectable(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC);
+[[nodiscard]] bool projectable(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC);
 
 /// Set-up code's form of projectable(): throws veer::InputError naming `where` when `camera` is
 /// invalid (CameraModel::validate), `image` is not of its size or the depth scale is not positive.
-void require_projectable(const DepthImage& image, const CameraModel& camera, const std::string& where);
+void require_projectable(DepthImageView image, const CameraModel& camera, const std::string& where);
 
 /// Depth image to world points: p_W = X_WC back_project(u, v, z) for every valid pixel in the
 /// camera's depth range, row by row. Holds its per-column table (allocation-free once grown to
@@ -40,7 +40,7 @@ class DepthProjection {
   /// KnownPixelTable::matches), pixels it settles are counted there (static_removed, cropped,
   /// out_of_range) and not visited; the others are visited exactly as without the table.
   template <typename Visit>
-  void for_each_point(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
+  void for_each_point(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
                       const KnownPixelTable* known, FrameCounts& counts, Visit&& visit);
 
  private:
@@ -73,7 +73,7 @@ void for_each_cloud_point(const PointCloud& cloud, const Eigen::Isometry3d& X_WS
 }
 
 template <typename Visit>
-void DepthProjection::for_each_point(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
+void DepthProjection::for_each_point(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
                                      const KnownPixelTable* known, FrameCounts& counts, Visit&& visit) {
   // p_W = R (z a_u, z b_v, z) + t = z (R.col(1) b_v + R.col(2) + R.col(0) a_u) + t: per row the
   // first two terms are constant, per pixel one multiply-add gives the world ray. a_u comes from a

@@ -30,11 +30,11 @@ class KnownPixelTable {
   /// crop interval of every pixel (inside `crop_W`), and around each pixel's depth in `image` (an
   /// empty-cell frame) the run of depths whose voxel (of 1 / `inverse_resolution` metres) is in
   /// `background`'s learned map. The map may only grow afterwards (a run stays valid).
-  void build(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
+  void build(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
              const Eigen::AlignedBox3d& crop_W, double inverse_resolution, const StaticBackground& background);
 
   /// True when the table was built for this camera, pose (bit-identical X_WC) and depth scale.
-  [[nodiscard]] bool matches(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC) const;
+  [[nodiscard]] bool matches(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC) const;
 
   /// Per pixel (row by row) what is known; empty before build().
   [[nodiscard]] const std::vector<KnownPixel>& pixels() const { return pixels_; }

@@ -53,7 +53,7 @@ class ObstaclePipeline {
   /// X_WC and depth scale) settle most pixels by a table look-up, with the same result as the full
   /// path (about 0.3 s at 512 x 424). Set-up code; throws veer::InputError when the image does not
   /// match the camera.
-  void learn_static(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC);
+  void learn_static(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC);
   /// As above for a point cloud in sensor frame S at pose X_WS.
   void learn_static(const PointCloud& cloud, const Eigen::Isometry3d& X_WS);
   /// Number of learned background voxels (after dilation).
@@ -66,7 +66,7 @@ class ObstaclePipeline {
   /// time), kBlind when more than params().max_blind_fraction of the workspace's pixels show
   /// nothing of it (out.blind_fraction; WorkspaceView, tabulated per camera, pose and image size,
   /// with the empty cell of learn_static() at its pose).
-  FrameStatus process(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
+  FrameStatus process(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
                       std::span<const geometry::PlacedShape> robot_W, double timestamp_s, ObstacleSet& out);
   /// Processes a point cloud in sensor frame S at pose X_WS, as above. The blind fraction is not
   /// computed (a cloud carries no camera model, so an invalid point carries no ray): never kBlind.
@@ -75,7 +75,7 @@ class ObstaclePipeline {
 
   /// The stages of process() before the hulls (filter, voxels, clusters, inner-voxel deletion):
   /// fills `out` except the obstacles' hulls. Allocation-free after warm-up; build_hulls() finishes.
-  FrameStatus prepare(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
+  FrameStatus prepare(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
                       std::span<const geometry::PlacedShape> robot_W, double timestamp_s, ObstacleSet& out);
   /// As above for a point cloud.
   FrameStatus prepare(const PointCloud& cloud, const Eigen::Isometry3d& X_WS,

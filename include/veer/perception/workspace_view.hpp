@@ -31,17 +31,17 @@ class WorkspaceView {
 
   /// Tabulates the pixels of `camera` at X_WC for depth images of `image`'s size and scale (its
   /// depths are not read). Every pixel whose ray meets the box in range is monitored.
-  void build(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC);
+  void build(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC);
   /// After build() for the pose of `empty`, a frame of the empty cell: pixels whose return there is
   /// missing or nearer than the workspace are no longer monitored, since a missing return now is no
   /// change (nothing within range behind the workspace) and a static hide is the cell's design.
-  void learn_empty(const DepthImage& empty);
+  void learn_empty(DepthImageView empty);
 
   /// True when the table was built for this camera, pose (bit-identical X_WC), size and depth scale.
-  [[nodiscard]] bool matches(const DepthImage& image, const CameraModel& camera, const Eigen::Isometry3d& X_WC) const;
+  [[nodiscard]] bool matches(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC) const;
 
   /// The blind part of `image` (matches() must hold).
-  [[nodiscard]] Blindness measure(const DepthImage& image) const;
+  [[nodiscard]] Blindness measure(DepthImageView image) const;
 
   /// Per pixel (row by row) the depth value where its ray enters the workspace; 0: not monitored.
   [[nodiscard]] const std::vector<std::uint16_t>& entry_units() const { return entry_; }
