@@ -9,6 +9,7 @@
 #include <span>
 #include <sstream>
 
+#include "command_stream.hpp"
 #include "messages.hpp"
 #include "node_setup.hpp"
 #include "veer/avoidance/controller.hpp"
@@ -20,6 +21,7 @@
 #include "veer/robot/forward_kinematics.hpp"
 #include "veer/sim/avoidance_policy.hpp"
 #include "veer/sim/empty_cell.hpp"
+#include "veer/sim/replay.hpp"
 #include "veer/sim/scenario.hpp"
 
 namespace veer::rosnode {
@@ -106,7 +108,29 @@ struct AvoidanceNode::Impl {
     return a;
   }
 
-  plain::JointTrajectory command(const avoidance::Decision& d, const plain::Time& stamp) const {
+  // The motion a decision commands from the arm's configuration: the waypoints to follow and the speed scale;
+  // none for a stop.
+  struct Motion {
+    std::vector<Eigen::VectorXd> waypoints;
+    double scale{1.0};
+  };
+  std::optional<Motion> motion_of(const avoidance::Decision& d) const {
+    if (d.action == avoidance::Action::kStop || !path) return std::nullopt;
+    Motion m;
+    m.scale = setup.speed_scale;
+    if (d.action == avoidance::Action::kNewPath && d.path) {
+      m.waypoints = d.path->waypoints();
+      if (d.path_speed_scale > 0.0) m.scale = d.path_speed_scale;
+    } else {
+      m.waypoints.push_back(q);
+      const planning::PathPosition at = path->closest_position(q);
+      for (int i = at.segment + 1; i < path->waypoint_count(); ++i) m.waypoints.push_back(path->waypoint(i));
+      if (d.action == avoidance::Action::kScaleSpeed) m.scale *= d.speed_factor;
+    }
+    return m;
+  }
+
+  plain::JointTrajectory command(const std::optional<Motion>& motion, const plain::Time& stamp) const {
     plain::JointTrajectory msg;
     msg.header.stamp = stamp;
     msg.joint_names = names;
@@ -118,24 +142,13 @@ struct AvoidanceNode::Impl {
       msg.points.push_back(pt);
     };
     const Eigen::VectorXd hold = have_state ? q : Eigen::VectorXd::Zero(setup.robot.chain.dof());
-    if (d.action == avoidance::Action::kStop || !path) {
+    if (!motion) {
       point(hold, 0.0);  // hold where the arm is: the robot's controller brakes at its limits
       return msg;
     }
-    std::vector<Eigen::VectorXd> waypoints;
-    double scale = setup.speed_scale;
-    if (d.action == avoidance::Action::kNewPath && d.path) {
-      waypoints = d.path->waypoints();
-      if (d.path_speed_scale > 0.0) scale = d.path_speed_scale;
-    } else {
-      waypoints.push_back(q);
-      const planning::PathPosition at = path->closest_position(q);
-      for (int i = at.segment + 1; i < path->waypoint_count(); ++i) waypoints.push_back(path->waypoint(i));
-      if (d.action == avoidance::Action::kScaleSpeed) scale *= d.speed_factor;
-    }
     try {
-      const planning::JointPath timed(waypoints);
-      const planning::TimeParameterization tp(timed, limits, std::clamp(scale, 1e-3, 1.0));
+      const planning::JointPath timed(motion->waypoints);
+      const planning::TimeParameterization tp(timed, limits, std::clamp(motion->scale, 1e-3, 1.0));
       for (int i = 0; i < timed.waypoint_count(); ++i) {
         point(timed.waypoint(i), time_at_arc_length(tp, timed.arc_length_at_waypoint(i)));
       }
@@ -146,12 +159,32 @@ struct AvoidanceNode::Impl {
     return msg;
   }
 
-  StepAnswer answer(avoidance::Decision d, const plain::Time& stamp, const std::string& trigger, double step_s) {
+  // The streams' setpoint. A period is the joint state's (a frame's step replaces the setpoint of the state's
+  // step); without a usable new state (a bad one, the watchdog) the stream goes on from its last setpoint.
+  void stream_setpoint(const std::optional<Motion>& motion, const plain::Time& stamp, bool state_known, StepAnswer& a) {
+    const auto dof = static_cast<std::size_t>(setup.robot.chain.dof());
+    if (!have_state) {
+      a.stream_velocity.assign(dof, 0.0);
+      return;
+    }
+    const plain::Time& period = state_known ? state_stamp : stamp;
+    const StreamSetpoint sp =
+        stream->next((static_cast<std::uint64_t>(period.sec) << 32) | period.nsec, q,
+                     motion ? &motion->waypoints : nullptr, motion ? motion->scale : 0.0, !state_known);
+    a.stream_position.assign(sp.position.data(), sp.position.data() + sp.position.size());
+    a.stream_velocity.assign(sp.velocity.data(), sp.velocity.data() + sp.velocity.size());
+  }
+
+  // `state_known`: the step is on the newest joint state (false for a bad joint state and the watchdog).
+  StepAnswer answer(avoidance::Decision d, const plain::Time& stamp, const std::string& trigger, double step_s,
+                    bool state_known = true) {
     StepAnswer a;
     a.used_new_frame = new_frame && trigger != "watchdog";
     a.frame_stamp = have_frame ? frame_stamp : plain::Time{};
     a.cycle_s = a.used_new_frame ? frame_cycle_s + step_s : step_s;
-    a.command = command(d, stamp);
+    const std::optional<Motion> motion = motion_of(d);
+    a.command = command(motion, stamp);
+    if (stream) stream_setpoint(motion, stamp, state_known, a);
     a.diagnostics.header.stamp = stamp;
     plain::Diagnostics& status = a.diagnostics;
     status.name = "veer: avoidance";
@@ -183,6 +216,7 @@ struct AvoidanceNode::Impl {
                      value("obstacles", have_frame ? std::to_string(set.obstacles.size()) : "0"),
                      value("faults", fault_text.empty() ? "none" : fault_text)};
     if (markers_on) a.markers = markers_of(d);
+    if (replay != nullptr && trigger == "frame") record(d, stamp, a);
     a.action = avoidance::to_string(d.action);
     a.reason = avoidance::to_string(d.reason);
     if (trigger != "watchdog") new_frame = false;
@@ -244,6 +278,22 @@ struct AvoidanceNode::Impl {
     return m;
   }
 
+  // One replay frame of a step on a frame (the hulls only when the frame was used).
+  void record(const avoidance::Decision& d, const plain::Time& stamp, const StepAnswer& a) {
+    sim::ReplayFrame f;
+    f.t_s = stamp.seconds();
+    if (have_state) f.links = arm_shapes();
+    if (a.used_new_frame) {
+      for (const auto& obstacle : set.obstacles) f.hulls.push_back(obstacle.hull_W);
+    }
+    f.closest = d.closest;
+    f.clearance_true = std::numeric_limits<double>::infinity();  // no ground truth in a bag
+    f.decision = d.action;
+    f.reason = d.reason;
+    f.cycle_ms = a.cycle_s * 1e3;
+    replay->push_back(std::move(f));
+  }
+
   static avoidance::Decision stop_decision(avoidance::Reason reason) {
     avoidance::Decision d;
     d.action = avoidance::Action::kStop;
@@ -261,6 +311,8 @@ struct AvoidanceNode::Impl {
   std::vector<std::string> names;
   planning::JointMotionLimits limits;
   bool learned{false};
+  std::optional<CommandStream> stream;  // with NodeParams::stream
+  std::vector<sim::ReplayFrame>* replay{nullptr};
 
   std::optional<perception::CameraModel> camera;
   perception::DepthImage image;
@@ -280,6 +332,7 @@ struct AvoidanceNode::Impl {
 };
 
 AvoidanceNode::AvoidanceNode(const NodeParams& params) : impl_(std::make_unique<Impl>(load_setup(params))) {
+  if (params.stream) impl_->stream.emplace(impl_->limits, params.control_period_s);
   if (params.goal.empty()) return;
   const robot::KinematicChain& chain = impl_->setup.robot.chain;
   const Eigen::VectorXd goal =
@@ -298,6 +351,8 @@ const std::vector<std::string>& AvoidanceNode::joint_names() const { return impl
 plain::Time AvoidanceNode::last_state_stamp() const { return impl_->state_stamp; }
 
 void AvoidanceNode::set_markers(bool on) { impl_->markers_on = on; }
+
+void AvoidanceNode::record_replay(std::vector<sim::ReplayFrame>* frames) { impl_->replay = frames; }
 
 void AvoidanceNode::input_fault(const std::string& input, const std::string& problem) {
   impl_->faults[input] = problem;
@@ -387,7 +442,8 @@ std::string AvoidanceNode::on_joint_state(const plain::JointState& msg, StepAnsw
   const std::string problem = read_joint_state(msg, s.setup.robot.chain, q, qdot);
   if (!problem.empty()) {
     s.faults["joint_states"] = problem;
-    answer = s.answer(Impl::stop_decision(avoidance::Reason::kInvalidState), msg.header.stamp, "joint_states", 0.0);
+    answer =
+        s.answer(Impl::stop_decision(avoidance::Reason::kInvalidState), msg.header.stamp, "joint_states", 0.0, false);
     return problem;
   }
   s.faults.erase("joint_states");
@@ -404,7 +460,7 @@ std::string AvoidanceNode::on_joint_state(const plain::JointState& msg, StepAnsw
 }
 
 StepAnswer AvoidanceNode::stop(const plain::Time& stamp, const std::string& why) {
-  StepAnswer a = impl_->answer(Impl::stop_decision(avoidance::Reason::kStaleData), stamp, "watchdog", 0.0);
+  StepAnswer a = impl_->answer(Impl::stop_decision(avoidance::Reason::kStaleData), stamp, "watchdog", 0.0, false);
   a.diagnostics.values.push_back(value("watchdog", why));
   return a;
 }

@@ -10,6 +10,10 @@
 
 #include "plain_messages.hpp"
 
+namespace veer::sim {
+struct ReplayFrame;
+}
+
 namespace veer::rosnode {
 
 /// The node's parameters (docs/ros.md). A scenario gives the robot, static shapes, perception and controller
@@ -26,6 +30,8 @@ struct NodeParams {
   std::vector<double> goal;           ///< goal configuration (chain order), empty when the task comes on a topic
   std::optional<double> speed_scale;  ///< fraction of the velocity limits for the command's timing
   std::optional<double> camera_timeout_s;  ///< no frame for this long before a joint state's stamp: stop
+  bool stream{false};                      ///< fill StepAnswer's position and velocity streams
+  double control_period_s{0.01};           ///< the streams' period (s, > 0)
 };
 
 /// What RViz shows of a step (base frame, metres; flat x, y, z triples), filled when markers are on.
@@ -46,6 +52,10 @@ struct StepAnswer {
   plain::Time frame_stamp;         ///< stamp of the newest frame (zero when none)
   double cycle_s{0.0};             ///< wall time of the pipeline on that frame plus this step, when used_new_frame
   StepMarkers markers;             ///< see set_markers
+  /// With NodeParams::stream: the setpoint of the period (command_stream.hpp). The position is empty before the
+  /// first joint state (no configuration to hold); the velocity is then zero.
+  std::vector<double> stream_position;
+  std::vector<double> stream_velocity;
 };
 
 /// The avoidance node's state: the robot, the newest frame's obstacles, the task and the controller.
@@ -82,6 +92,11 @@ class AvoidanceNode {
 
   /// Fill StepAnswer::markers from now on (costs forward kinematics per waypoint and a copy of the hulls).
   void set_markers(bool on);
+
+  /// From now on append to `frames` one replay frame (veer/sim/replay.hpp) per step on a frame: the arm's link
+  /// shapes at the joint state used, the frame's hulls, the closest pair and the decision (t_s: the frame's stamp;
+  /// no ground truth). nullptr stops it. For `veer replay-bag --html`.
+  void record_replay(std::vector<sim::ReplayFrame>* frames);
 
   /// Stamp of the newest joint state used (zero before the first).
   [[nodiscard]] plain::Time last_state_stamp() const;
