@@ -13,6 +13,7 @@
 #include "veer/avoidance/evasion.hpp"
 #include "veer/avoidance/obstacle_checker.hpp"
 #include "veer/avoidance/obstacle_motion.hpp"
+#include "veer/avoidance/separation.hpp"
 #include "veer/collision/distance_monitor.hpp"
 #include "veer/collision/path_checker.hpp"
 #include "veer/planning/local_planner.hpp"
@@ -87,25 +88,12 @@ struct ControllerMemory {
   std::size_t faults_caught{0};  ///< times the step's last-resort catch fired
 };
 
-/// What speed and separation monitoring measures at one step (separation.cpp).
-struct SeparationInputs {
-  double clearance_m{0.0};            ///< closest distance, padded links to grown hulls, m
-  double robot_approach_mps{0.0};     ///< the arm's closest point toward the obstacle at speed factor 1, m/s
-  double obstacle_approach_mps{0.0};  ///< the obstacle toward the arm, m/s (tracked, or the unknown-speed default)
-  double fastest_joint_speed{0.0};    ///< fastest joint at speed factor 1, rad/s
-  double reaction_time_s{0.0};        ///< T_r: data age + command latency + control period, s
-};
-
 /// The speed factor speed and separation monitoring allows (1: no limit, 0: stop) and its terms at that factor.
 struct SeparationLimit {
   double factor{1.0};
   SeparationInputs inputs;
   Separation terms;
 };
-
-/// The protective separation distance S_p = S_h + S_r + S_s + C at speed factor `factor` (Z_d and Z_r are in the
-/// hulls' growth and the links' padding, so in the measured clearance already).
-Separation separation_terms(const ControllerConfig& config, double factor, const SeparationInputs& in);
 
 /// The largest speed factor at which the arm can still stop before the clearance falls below the safe distance
 /// (1 when it is not closing in or the settings turn monitoring off).

@@ -8,6 +8,40 @@
 #include "controller_state.hpp"
 #include "veer/collision/safe_distance.hpp"
 
+namespace veer::avoidance {
+
+Separation separation_terms(const ControllerConfig& config, double factor, const SeparationInputs& in) {
+  Separation t;
+  const double v_robot = std::max(0.0, factor * in.robot_approach_mps);
+  const double ramp_s = config.braking_deceleration / config.braking_jerk;  // deceleration builds up
+  t.reaction_time_s = in.reaction_time_s;
+  t.stopping_time_s = ramp_s + factor * in.fastest_joint_speed / config.braking_deceleration;
+  t.obstacle_travel_m = in.obstacle_approach_mps * (t.reaction_time_s + t.stopping_time_s);
+  t.reaction_travel_m = v_robot * t.reaction_time_s;
+  // Braking: full speed through the ramp, then (at most) linear deceleration to rest.
+  t.stopping_m = v_robot * (ramp_s + 0.5 * (t.stopping_time_s - ramp_s));
+  t.intrusion_m = config.intrusion_distance_m;
+  t.total_m = t.obstacle_travel_m + t.reaction_travel_m + t.stopping_m + t.intrusion_m;
+  return t;
+}
+
+double separation_speed_factor(const ControllerConfig& config, const SeparationInputs& in) {
+  const auto keeps = [&](double f) {
+    return in.clearance_m - separation_terms(config, f, in).total_m >= config.safe_distance_m;
+  };
+  if (in.robot_approach_mps <= 0.0 || keeps(1.0)) return 1.0;  // not closing in, or safe at full speed
+  if (!keeps(0.0)) return 0.0;
+  double lo = 0.0;
+  double hi = 1.0;
+  for (int i = 0; i < 30; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (keeps(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+}  // namespace veer::avoidance
+
 namespace veer::avoidance::detail {
 namespace {
 
@@ -31,21 +65,6 @@ double fastest_along(const robot::KinematicChain& chain, const Eigen::VectorXd& 
 }
 
 }  // namespace
-
-Separation separation_terms(const ControllerConfig& config, double factor, const SeparationInputs& in) {
-  Separation t;
-  const double v_robot = std::max(0.0, factor * in.robot_approach_mps);
-  const double ramp_s = config.braking_deceleration / config.braking_jerk;  // deceleration builds up
-  t.reaction_time_s = in.reaction_time_s;
-  t.stopping_time_s = ramp_s + factor * in.fastest_joint_speed / config.braking_deceleration;
-  t.obstacle_travel_m = in.obstacle_approach_mps * (t.reaction_time_s + t.stopping_time_s);
-  t.reaction_travel_m = v_robot * t.reaction_time_s;
-  // Braking: full speed through the ramp, then (at most) linear deceleration to rest.
-  t.stopping_m = v_robot * (ramp_s + 0.5 * (t.stopping_time_s - ramp_s));
-  t.intrusion_m = config.intrusion_distance_m;
-  t.total_m = t.obstacle_travel_m + t.reaction_travel_m + t.stopping_m + t.intrusion_m;
-  return t;
-}
 
 SeparationLimit separation_limit(ControllerContext& c, const ControllerMemory& m, const ControllerInput& in,
                                  const collision::MonitorResult& closest) {
@@ -79,24 +98,8 @@ SeparationLimit separation_limit(ControllerContext& c, const ControllerMemory& m
   s.reaction_time_s = std::max(0.0, in.t_s - m.seen->timestamp_s) + config.command_latency_s + config.control_period_s;
   s.clearance_m = closest.distance;
 
-  const auto keeps = [&](double f) {
-    return s.clearance_m - separation_terms(config, f, s).total_m >= config.safe_distance_m;
-  };
-  limit.terms = separation_terms(config, 1.0, s);
-  if (s.robot_approach_mps <= 0.0 || keeps(1.0)) return limit;  // not closing in, or safe at full speed
-  if (!keeps(0.0)) {
-    limit.factor = 0.0;
-    limit.terms = separation_terms(config, 0.0, s);
-    return limit;
-  }
-  double lo = 0.0;
-  double hi = 1.0;
-  for (int i = 0; i < 30; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (keeps(mid) ? lo : hi) = mid;
-  }
-  limit.factor = lo;
-  limit.terms = separation_terms(config, lo, s);
+  limit.factor = separation_speed_factor(config, s);
+  limit.terms = separation_terms(config, limit.factor, s);
   return limit;
 }
 

@@ -252,7 +252,9 @@ TrajectoryPoint TimeParameterization::state_at(double t) const {
 TimeParameterization TimeParameterization::retimed(double t, double speed_scale) const {
   check_scale(speed_scale);
   const double at = phases_.empty() ? t0_ : std::clamp(t, t0_, end_time());
-  return TimeParameterization(path_, limits_, runs_, speed_scale, at, path_state_at(at));
+  // From t itself: after the end (at rest, stopped or at the goal) the new motion starts from that rest at t, not
+  // back at the end time (which would put its command ahead of the arm by the time spent at rest).
+  return TimeParameterization(path_, limits_, runs_, speed_scale, std::max(t, t0_), path_state_at(at));
 }
 
 StopEstimate TimeParameterization::stop_estimate(double t) const {

@@ -18,11 +18,14 @@ veer_add_layer(sim
     ground_truth.cpp
     follow_path_policy.cpp
     avoidance_policy.cpp
+    ssm_stop_policy.cpp
+    replan_global_policy.cpp
     policy_registry.cpp
     arm_executor.cpp
     joint_plant.cpp
     frame_scheduler.cpp
     ground_truth_recorder.cpp
+    path_length_recorder.cpp
     stage_statistics.cpp
     report_header.cpp
     replay_recorder.cpp

@@ -3,6 +3,7 @@
 //   arm_executor           the commanded motion under the decisions (follow, scale speed, stop, new path) and
 //                          the arm that tracks it within its velocity, acceleration and jerk limits (joint_plant)
 //   ground_truth_recorder  true clearance, collisions, goal, appear / clear latency
+//   path_length_recorder   joint-space and hand path lengths, executed and planned
 //   frame_scheduler        when the camera exposes a frame, when it arrives (camera latency), and the newest one
 //                          waiting for the pipeline
 //   (command queue)        decisions in flight to the arm (command latency)
@@ -23,6 +24,7 @@
 #include "arm_executor.hpp"
 #include "frame_scheduler.hpp"
 #include "ground_truth_recorder.hpp"
+#include "path_length_recorder.hpp"
 #include "replay_recorder.hpp"
 #include "report_header.hpp"
 #include "stage_statistics.hpp"
@@ -58,6 +60,7 @@ class ClosedLoop {
         pipeline_(scenario.perception),
         poses_(scenario.robot.chain),
         truth_(scenario),
+        lengths_(scenario),
         replay_(scenario.robot.collision),
         report_(report_header(scenario, label, camera_.settings(), arm_.trajectory())),
         policy_stage_times_(policy.reports_stage_times()) {
@@ -74,6 +77,7 @@ class ClosedLoop {
       arm_.advance_to(t);
       const planning::TrajectoryPoint point = arm_.state();
       place_arm(point.q);
+      lengths_.record(point.q, poses_);
       sc_.scene.obstacle_shapes_at(t, obstacles_W_);
       const double clearance = truth_.record(t, dt_, point.q, arm_W_, obstacles_W_, statics_W_, report_);
       if (camera_.due(t)) timings_.record_render(camera_.capture(t, statics_W_, obstacles_W_, arm_W_, clearance));
@@ -126,6 +130,7 @@ class ClosedLoop {
     cycle_s += policy_s;
     if (policy_stage_times_) timings_.record_policy_stages(decision.times);
     if (decision.predicted) ++report_.predicted_collisions;
+    if (decision.escalated) ++report_.escalations;
     if (decision.closest && !(decision.closest->distance >= report_.separation_clearance_m)) {
       report_.separation_clearance_m = decision.closest->distance;
       report_.separation_at_closest = decision.separation;
@@ -219,6 +224,7 @@ class ClosedLoop {
     r.frames_skipped = camera_.skipped();
     timings_.write(r);
     truth_.write_latencies(r);
+    lengths_.write(r);
   }
 
   const Scenario& sc_;
@@ -231,6 +237,7 @@ class ClosedLoop {
   perception::ObstaclePipeline pipeline_;
   robot::LinkPoses poses_;
   GroundTruthRecorder truth_;
+  PathLengthRecorder lengths_;
   ReplayRecorder replay_;
   StageStatistics timings_;
   Report report_;

@@ -1,7 +1,10 @@
-// The policies built into veer: the avoidance controller (the default) and the baseline without avoidance.
+// The policies built into veer: the avoidance controller (the default), the baseline without avoidance and the
+// industry's baselines (speed and separation monitoring on the path; halt and re-plan globally).
 #include <algorithm>
 #include <array>
 
+#include "replan_global_policy.hpp"
+#include "ssm_stop_policy.hpp"
 #include "veer/sim/avoidance_policy.hpp"
 #include "veer/sim/follow_path_policy.hpp"
 #include "veer/sim/policy.hpp"
@@ -11,6 +14,10 @@ namespace {
 
 std::unique_ptr<Policy> make_follow_path(const Scenario& /*scenario*/) { return std::make_unique<FollowPathPolicy>(); }
 std::unique_ptr<Policy> make_avoidance(const Scenario& scenario) { return std::make_unique<AvoidancePolicy>(scenario); }
+std::unique_ptr<Policy> make_ssm_stop(const Scenario& scenario) { return std::make_unique<SsmStopPolicy>(scenario); }
+std::unique_ptr<Policy> make_replan_global(const Scenario& scenario) {
+  return std::make_unique<ReplanGlobalPolicy>(scenario);
+}
 
 constexpr std::array kPolicies = {
     PolicyInfo{"avoid",
@@ -18,6 +25,13 @@ constexpr std::array kPolicies = {
                true, &make_avoidance},
     PolicyInfo{"none", "no avoidance: follows the global path whatever the camera sees (baseline)", false,
                &make_follow_path},
+    PolicyInfo{"ssm_stop",
+               "speed and separation monitoring on the unchanged path: slow, stop, resume when clear (baseline)", true,
+               &make_ssm_stop},
+    PolicyInfo{"replan_global",
+               "halt when the path ahead is blocked, re-plan the whole path (RRT-Connect, FCL octree), resume "
+               "(baseline)",
+               true, &make_replan_global},
 };
 
 }  // namespace

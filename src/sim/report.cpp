@@ -108,6 +108,13 @@ nlohmann::json detail::report_document(const Report& r, const ReportJsonOptions&
                                 {"reaction_time_s", sp.reaction_time_s},
                                 {"stopping_time_s", sp.stopping_time_s}};
   j["predicted_collisions"] = r.predicted_collisions;
+  j["escalations"] = r.escalations;
+  j["joint_path_length_rad"] = r.joint_path_length_rad;
+  j["hand_path_length_m"] = r.hand_path_length_m;
+  j["planned_joint_path_length_rad"] = number(r.planned_joint_path_length_rad);
+  j["planned_hand_path_length_m"] = number(r.planned_hand_path_length_m);
+  j["joint_path_length_ratio"] = number(r.joint_path_length_ratio);
+  j["hand_path_length_ratio"] = number(r.hand_path_length_ratio);
   j["frames"] = r.frames;
   j["frames_skipped"] = r.frames_skipped;
   j["frames_unusable"] = r.frames_unusable;
@@ -161,6 +168,9 @@ std::string report_summary(const Report& r) {
   }
   s << ", planned " << fixed(r.planned_time_to_goal, 2) << " s; replans " << r.replans << ", stops " << r.stops
     << ", slowdowns " << r.slowdowns << "\n";
+  s << "  productivity: time ratio " << fixed(r.time_ratio, 2) << ", stopped " << fixed(r.time_stopped_s, 2)
+    << " s, path length ratio " << fixed(r.joint_path_length_ratio, 2) << " (joints) / "
+    << fixed(r.hand_path_length_ratio, 2) << " (hand), escalations " << r.escalations << "\n";
   s << "  perception:  " << r.frames << " frames at " << r.camera_width << "x" << r.camera_height << ", appear latency "
     << fixed(r.appear_latency_s, 3) << " s, clear latency " << fixed(r.clear_latency_s, 3) << " s";
   if (r.appear_missed > 0) s << ", " << r.appear_missed << " visit(s) never seen";

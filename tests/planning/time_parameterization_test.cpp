@@ -169,6 +169,13 @@ TEST(TimeParameterization, ProtectiveStopMatchesBrakingClosedForm) {
   EXPECT_FALSE(halted.reaches_goal());
   EXPECT_TRUE(halted.state_at(halted.end_time() + 1.0).qdot.isZero());
   expect_within_limits(halted, 1.0, 500);
+  // Resumed a second after coming to rest: it starts from that rest then, not back when it stopped.
+  const double t_resume = halted.end_time() + 1.0;
+  const TimeParameterization resumed = halted.retimed(t_resume, 1.0);
+  EXPECT_EQ(resumed.start_time(), t_resume);
+  EXPECT_NEAR(resumed.path_state_at(t_resume).s, stop.s_stop, 1e-12);
+  EXPECT_EQ(resumed.path_state_at(t_resume).sdot, 0.0);
+  EXPECT_NEAR(resumed.duration(), halted.retimed(halted.end_time(), 1.0).duration(), 1e-12);
   // A stop started while already braking into the goal ends at the goal.
   const StopEstimate late = tp.stop_estimate(tp.end_time() - 0.1);
   EXPECT_NEAR(late.s_stop, p.length(), 1e-9);

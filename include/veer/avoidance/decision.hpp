@@ -118,6 +118,9 @@ struct Decision {
   /// whose callees threw (they are meant to return statuses) answers a stop with Reason::kInvalidState. 0 in a
   /// healthy run.
   std::size_t faults_caught{0};
+  /// This step escalated past a dead end (a wider region, a global re-plan, a retreat): the simulator counts these
+  /// steps (Report::escalations). Always false for a policy without escalation.
+  bool escalated{false};
 };
 
 }  // namespace veer::avoidance

@@ -95,6 +95,15 @@ struct Report {
   double separation_clearance_m{kNaN};
   avoidance::Separation separation_at_closest;
   int predicted_collisions{0};  ///< steps whose decision reported a collision ahead
+  int escalations{0};           ///< steps whose decision escalated past a dead end (Decision::escalated)
+
+  // Productivity: how far the arm went (over the whole run) against its global path.
+  double joint_path_length_rad{0.0};           ///< executed, joint space (Euclidean), rad
+  double hand_path_length_m{0.0};              ///< executed by the hand (the chain's tip link origin), m
+  double planned_joint_path_length_rad{kNaN};  ///< the global path's, rad
+  double planned_hand_path_length_m{kNaN};     ///< the hand's along the global path, m
+  double joint_path_length_ratio{kNaN};        ///< executed / planned, joint space (NaN: planned length 0)
+  double hand_path_length_ratio{kNaN};         ///< executed / planned, hand
 
   // Perception and compute.
   int frames{0};                    ///< camera frames processed by the pipeline
