@@ -189,7 +189,8 @@ Decision ReplanGlobalPolicy::step(const PolicyInput& in) {
     if (st.checked_path == path.id() && st.checked_frame == st.seen_frame) return d;  // follow
     st.checked_path = path.id();
     st.checked_frame = st.seen_frame;
-    const VoxelChecker voxels(st.robot, st.octree, st.statics, st.bounds, st.inflation, -1.0, st.resolution);
+    const VoxelChecker voxels(st.robot, st.octree, st.statics, st.bounds, st.inflation - kCheckSlack, -1.0,
+                              st.resolution);
     const double s_here = std::clamp(in.trajectory->path_state_at(in.t_s).s, 0.0, path.length());
     d.path_checked = true;
     for (double s = s_here;; s = std::min(path.length(), s + st.resolution)) {

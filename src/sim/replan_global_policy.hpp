@@ -7,7 +7,8 @@
 namespace veer::sim {
 
 /// The `replan_global` baseline, the MoveIt way: follow the path; on every new frame check the rest of it against
-/// the perceived voxels; when a configuration ahead would come closer than the safe distance to an occupied voxel,
+/// the perceived voxels; when a configuration ahead would come closer than the safe distance (less kCheckSlack) to an
+/// occupied voxel,
 /// halt (brake to rest), then plan a whole new path from the rest configuration to the goal from scratch with OMPL
 /// RRT-Connect, every state checked by FCL against the frame's octree (link shapes grown by the safe distance) and
 /// against the known static scene, every edge sampled at MoveIt's default resolution; follow it. A failed plan is
@@ -25,6 +26,9 @@ class ReplanGlobalPolicy final : public Policy {
   static constexpr double kReplanDelay_s = 2.0;
   /// Edge and path sampling: this fraction of the joint box's diagonal (MoveIt's longest_valid_segment_fraction).
   static constexpr double kSegmentFraction = 0.005;
+  /// The path ahead counts as blocked only this much (m) closer to the voxels than a plan keeps, so that the next
+  /// frame's depth noise does not invalidate a plan that runs along its clearance.
+  static constexpr double kCheckSlack = 0.02;
 
   /// For the scenario's robot, static scene, goal, safe distance, latencies and seed (the controller's settings
   /// for them). Throws veer::InputError when a joint has no finite limits or a static shape is invalid.
