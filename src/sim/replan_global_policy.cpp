@@ -96,7 +96,8 @@ class VoxelChecker final : public planning::StateChecker, public planning::Motio
  private:
   bool place(const Eigen::Ref<const Eigen::VectorXd>& q) const {
     const Eigen::VectorXd v = q;
-    if (robot::forward_kinematics(robot_->chain(), std::span<const double>(v.data(), static_cast<std::size_t>(v.size())),
+    if (robot::forward_kinematics(robot_->chain(),
+                                  std::span<const double>(v.data(), static_cast<std::size_t>(v.size())),
                                   poses_) != robot::KinematicsStatus::kOk) {
       return false;
     }
@@ -148,11 +149,11 @@ struct ReplanGlobalPolicy::State {
   double resolution;  // rad, state spacing of edges and of the path-ahead check
   const perception::ObstacleSet* seen{nullptr};
   std::uint64_t seen_frame{0};
-  bool halted{false};                  // the path ahead was blocked: brake, then plan
-  double next_plan_s{0.0};             // no plan before this time (after a failed one)
-  std::uint32_t plans{0};              // plans so far (each gets its own seed)
-  std::uint64_t checked_path{0};       // id of the path the newest frame was checked against (0: none)
-  std::uint64_t checked_frame{0};      // the frame it was checked against
+  bool halted{false};              // the path ahead was blocked: brake, then plan
+  double next_plan_s{0.0};         // no plan before this time (after a failed one)
+  std::uint32_t plans{0};          // plans so far (each gets its own seed)
+  std::uint64_t checked_path{0};   // id of the path the newest frame was checked against (0: none)
+  std::uint64_t checked_frame{0};  // the frame it was checked against
 };
 
 ReplanGlobalPolicy::ReplanGlobalPolicy(const Scenario& scenario) : state_(std::make_unique<State>(scenario)) {}
@@ -213,8 +214,7 @@ Decision ReplanGlobalPolicy::step(const PolicyInput& in) {
   const double static_required =
       std::max(0.0, std::min({config.static_clearance_m, st.statics.static_clearance(q) - kStaticSlack,
                               st.statics.static_clearance(st.goal) - kStaticSlack}));
-  const VoxelChecker checker(st.robot, st.octree, st.statics, st.bounds, st.inflation, static_required,
-                             st.resolution);
+  const VoxelChecker checker(st.robot, st.octree, st.statics, st.bounds, st.inflation, static_required, st.resolution);
   d.replan_attempted = true;
   const planning::PlanResult plan = st.planner.plan(q, st.goal, checker, checker, config.seed + st.plans++);
   d.times.replan_s = plan.total_time_s;

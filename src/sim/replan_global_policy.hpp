@@ -7,15 +7,14 @@
 namespace veer::sim {
 
 /// The `replan_global` baseline, the MoveIt way: follow the path; on every new frame check the rest of it against
-/// the perceived voxels; when a configuration ahead would come closer than the safe distance (less kCheckSlack) to an
-/// occupied voxel,
-/// halt (brake to rest), then plan a whole new path from the rest configuration to the goal from scratch with OMPL
-/// RRT-Connect, every state checked by FCL against the frame's octree (link shapes grown by the safe distance) and
-/// against the known static scene, every edge sampled at MoveIt's default resolution; follow it. A failed plan is
-/// retried after MoveGroupInterface's default replan delay (2 s) for as long as the run lasts. MoveIt's default
-/// planning time is 5 s of wall clock; here the budget is planner iterations (ReplanGlobalPolicy::kPlanIterations),
-/// so the same scenario and seed give the same run. Missing, unusable or stale data stops the arm, as it does the
-/// controller's. No speed and separation monitoring (MoveIt has none).
+/// the perceived voxels; when a configuration ahead comes closer to an occupied voxel than the safe distance less
+/// kCheckSlack, halt (brake to rest), then plan a whole new path from the rest configuration to the goal from scratch
+/// with OMPL RRT-Connect, every state checked by FCL against the frame's octree (link shapes grown by the safe
+/// distance) and against the known static scene, every edge sampled at MoveIt's default resolution; follow it. A
+/// failed plan is retried after MoveGroupInterface's default replan delay (2 s) for as long as the run lasts (MoveIt
+/// gives up after one attempt by default). MoveIt's default planning time is 5 s of wall clock; here the budget is
+/// planner iterations (kPlanIterations), so the same scenario and seed give the same run. Missing, unusable or stale
+/// data stops the arm, as it does the controller's. No speed and separation monitoring (MoveIt has none).
 class ReplanGlobalPolicy final : public Policy {
  public:
   /// RRT-Connect iterations of one plan (docs in data/scenarios/README.md: what they cost in wall time).
@@ -24,7 +23,8 @@ class ReplanGlobalPolicy final : public Policy {
   static constexpr int kShortcutAttempts = 256;
   /// Wait after a failed plan before the next attempt, s (MoveGroupInterface's replan_delay default).
   static constexpr double kReplanDelay_s = 2.0;
-  /// Edge and path sampling: this fraction of the joint box's diagonal (MoveIt's longest_valid_segment_fraction).
+  /// Edge and path sampling: this fraction of the joint box's diagonal (the longest_valid_segment_fraction MoveIt's
+  /// Setup Assistant writes).
   static constexpr double kSegmentFraction = 0.005;
   /// The path ahead counts as blocked only this much (m) closer to the voxels than a plan keeps, so that the next
   /// frame's depth noise does not invalidate a plan that runs along its clearance.

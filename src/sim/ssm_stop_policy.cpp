@@ -137,17 +137,16 @@ Decision SsmStopPolicy::step(const PolicyInput& in) {
   avoidance::SeparationInputs s;
   s.clearance_m = closest.distance;
   s.fastest_joint_speed = st.qdot_nominal.cwiseAbs().maxCoeff();
-  const double v_robot = collision::robot_approach_speed(
-      st.chain, st.monitor.link_poses(), closest,
-      std::span<const double>(st.qdot_nominal.data(), static_cast<std::size_t>(dof)));
+  const double v_robot =
+      collision::robot_approach_speed(st.chain, st.monitor.link_poses(), closest,
+                                      std::span<const double>(st.qdot_nominal.data(), static_cast<std::size_t>(dof)));
   s.robot_approach_mps = std::isfinite(v_robot) ? v_robot : s.fastest_joint_speed;
   const auto index = static_cast<std::size_t>(closest.obstacle);
   const auto tracked = st.tracker.tracked();
   const auto velocities = st.tracker.velocities();
-  s.obstacle_approach_mps =
-      index < tracked.size() && tracked[index] != 0 && index < velocities.size()
-          ? std::max(0.0, collision::obstacle_approach_speed(closest, velocities[index]))
-          : config.unknown_obstacle_speed_mps;
+  s.obstacle_approach_mps = index < tracked.size() && tracked[index] != 0 && index < velocities.size()
+                                ? std::max(0.0, collision::obstacle_approach_speed(closest, velocities[index]))
+                                : config.unknown_obstacle_speed_mps;
   s.reaction_time_s = std::max(0.0, in.t_s - set.timestamp_s) + config.command_latency_s + config.control_period_s;
   const double factor = avoidance::separation_speed_factor(config, s);
   d.separation = avoidance::separation_terms(config, factor, s);
