@@ -34,7 +34,7 @@ void expect_same_run(const Scenario& s, const PolicyInfo& policy, const RunOptio
 
 TEST(BaselinePolicies, SpeedAndSeparationMonitoringStopsForABlockedPathAndResumesWhenItClears) {
   // clears_later.yaml: the tote is in the path from 1.4 s to 5.0 s and gone by 6.2 s.
-  const Scenario s = scenario("clears_later.yaml", 9.0);
+  const Scenario s = scenario("clears_later.yaml", 8.0);
   const PolicyInfo& ssm = *find_policy("ssm_stop");
   const RunResult r = run_closed_loop(s, ssm, quick());
   EXPECT_EQ(r.report.policy, "ssm_stop");
@@ -51,11 +51,11 @@ TEST(BaselinePolicies, SpeedAndSeparationMonitoringStopsForABlockedPathAndResume
 }
 
 TEST(BaselinePolicies, TheGlobalReplanGoesAroundAHandRestingOnThePathAndReachesTheGoal) {
-  // resting_hand.yaml: the hand rests on the straight path from 1.3 s on; following the path collides.
-  const Scenario s = scenario("resting_hand.yaml", 8.0);
+  // resting_hand.yaml: the hand rests on the straight path from 1.3 s on (following the path collides there, which
+  // ScenarioSuite.TheBaselineCollidesWhereAvoidanceIsNeeded checks).
+  const Scenario s = scenario("resting_hand.yaml", 7.0);
+  ASSERT_TRUE(s.expect.baseline_collides);
   const RunOptions options = quick(192, 159);
-  const RunResult undisturbed = run_closed_loop(s, *find_policy("none"), options);
-  ASSERT_TRUE(undisturbed.report.collided);
   const PolicyInfo& replan = *find_policy("replan_global");
   const RunResult r = run_closed_loop(s, replan, options);
   EXPECT_EQ(r.report.policy, "replan_global");
