@@ -17,7 +17,8 @@ namespace veer::sim {
 /// data stops the arm, as it does the controller's. No speed and separation monitoring (MoveIt has none).
 class ReplanGlobalPolicy final : public Policy {
  public:
-  /// RRT-Connect iterations of one plan (docs in data/scenarios/README.md: what they cost in wall time).
+  /// RRT-Connect iterations of one plan, the budget in place of MoveIt's 5 s (the suite's longest plan took 0.56 s of
+  /// wall clock: data/scenarios/README.md).
   static constexpr std::size_t kPlanIterations = 5000;
   /// Random shortcut attempts on a plan (OMPL's simplifySolution() in MoveIt's pipeline).
   static constexpr int kShortcutAttempts = 256;
