@@ -68,6 +68,13 @@ class MinkowskiDifference {
   }
   /// A direction given in A's frame, expressed in B's frame.
   [[nodiscard]] Eigen::Vector3d direction_to_b(const Eigen::Vector3d& d_A) const { return R_AB_.transpose() * d_A; }
+  /// B's pose in A's frame, X_AB.
+  [[nodiscard]] Eigen::Isometry3d pose_of_b() const {
+    Eigen::Isometry3d X_AB = Eigen::Isometry3d::Identity();
+    X_AB.linear() = R_AB_;
+    X_AB.translation() = p_AB_;
+    return X_AB;
+  }
   /// Closest points of A's spine and B's spine (both in A's frame; see Spine).
   [[nodiscard]] SegmentPairClosest spine_pair() const {
     const Spine sa = a_.spine();

@@ -35,10 +35,41 @@ struct PenetrationResult {
   int iterations{0};                                 ///< support calls made
 };
 
+// No default values: the expansion's workspace holds hundreds of faces, written before they are read.
 struct EpaFace {
-  std::array<int, 3> v{};  // counter-clockwise seen from outside
-  Eigen::Vector3d n{Eigen::Vector3d::Zero()};
-  double dist{0.0};  // signed distance of the face's plane from the origin
+  std::array<int, 3> v;  // counter-clockwise seen from outside
+  Eigen::Vector3d n;     // unit, outwards
+  double dist;           // signed distance of the face's plane from the origin
+};
+
+// A directed edge of the horizon (vertex indices), left uninitialised like the faces.
+struct EpaEdge {
+  int from;
+  int to;
+};
+
+// The expanding polytope's faces, with their distances also kept apart: the search for the closest
+// face, once per expansion, reads one contiguous array.
+template <int kCapacity>
+struct EpaFaces {
+  std::array<EpaFace, kCapacity> face;
+  std::array<double, kCapacity> dist;
+
+  void add(int i, const EpaFace& f) {
+    face[i] = f;
+    dist[i] = f.dist;
+  }
+  void move(int from, int to) {
+    face[to] = face[from];
+    dist[to] = dist[from];
+  }
+  [[nodiscard]] int closest(int count) const {
+    int best = 0;
+    for (int k = 1; k < count; ++k) {
+      if (dist[k] < dist[best]) best = k;
+    }
+    return best;
+  }
 };
 
 // Face through w[i], w[j], w[k] in that order; false when the three points are (nearly) collinear.
@@ -156,9 +187,10 @@ template <SupportMap A, SupportMap B>
     count = 4;
   }
 
+  // Workspace (about 30 kB): left uninitialised, as every entry is written before it is read.
   std::array<SupportPoint, kPenetrationMaxVertices> w;
-  std::array<EpaFace, kPenetrationMaxFaces> faces;
-  std::array<std::pair<int, int>, 3 * kPenetrationMaxFaces> edges;
+  EpaFaces<kPenetrationMaxFaces> faces;
+  std::array<EpaEdge, 3 * kPenetrationMaxFaces> edges;
   for (int k = 0; k < 4; ++k) w[k] = simplex[k];
   int nw = 4;
   int nf = 0;
@@ -172,18 +204,15 @@ template <SupportMap A, SupportMap B>
       f.n = -f.n;
       f.dist = -f.dist;
     }
-    faces[nf++] = f;
+    faces.add(nf++, f);
   }
 
   double upper = INFINITY;
   EpaFace face;
   // Each pass adds one vertex or stops, so the loop ends within the vertex capacity.
   for (int pass = 4; pass <= kPenetrationMaxVertices; ++pass) {
-    int closest = 0;
-    for (int k = 1; k < nf; ++k) {
-      if (faces[k].dist < faces[closest].dist) closest = k;
-    }
-    face = faces[closest];
+    int closest = faces.closest(nf);
+    face = faces.face[closest];
     const SupportPoint p = md.support(face.n, hint_a, hint_b);
     ++r.iterations;
     const double reach = face.n.dot(p.w);
@@ -200,14 +229,14 @@ template <SupportMap A, SupportMap B>
     }
     // Capacity: keep the bounds proven so far.
     if (nw == kPenetrationMaxVertices) break;
-    // Remove the faces that see the new point, keeping their boundary (the horizon) as an edge loop:
+    // Remove the faces that see the new point (each replaced by the last face: the few removed
+    // faces are moved, not the many kept), keeping their boundary (the horizon) as an edge loop:
     // an edge shared by two removed faces appears in both orientations and cancels.
     int ne = 0;
-    int kept = 0;
-    for (int k = 0; k < nf; ++k) {
-      const EpaFace& f = faces[k];
+    for (int k = 0; k < nf;) {
+      const EpaFace& f = faces.face[k];
       if (k != closest && f.n.dot(p.w) - f.dist <= 0.0) {
-        faces[kept++] = f;
+        ++k;
         continue;
       }
       for (int m = 0; m < 3; ++m) {
@@ -215,7 +244,7 @@ template <SupportMap A, SupportMap B>
         const int to = f.v[(m + 1) % 3];
         int found = -1;
         for (int q = 0; q < ne; ++q) {
-          if (edges[q].first == to && edges[q].second == from) {
+          if (edges[q].from == to && edges[q].to == from) {
             found = q;
             break;
           }
@@ -226,18 +255,21 @@ template <SupportMap A, SupportMap B>
           edges[ne++] = {from, to};
         }
       }
+      if (k == closest) closest = -1;  // removed: no other face is exempt from the test
+      --nf;
+      if (nf == closest) closest = k;  // the closest face (removed too) moves into the freed slot
+      faces.move(nf, k);
     }
-    nf = kept;
     if (nf + ne > kPenetrationMaxFaces) break;
     w[nw] = p;
     bool degenerate = false;
     for (int q = 0; q < ne; ++q) {
       EpaFace f;
-      if (!make_face(w.data(), edges[q].first, edges[q].second, nw, f)) {
+      if (!make_face(w.data(), edges[q].from, edges[q].to, nw, f)) {
         degenerate = true;
         break;
       }
-      faces[nf++] = f;
+      faces.add(nf++, f);
     }
     ++nw;
     // A new point on the line of a horizon edge leaves no usable face: stop with the bounds so far.
