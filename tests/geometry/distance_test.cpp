@@ -342,6 +342,44 @@ TEST(Distance, CylinderPairsConvergeToTheTolerance) {
   EXPECT_GT(separated, 1500);
 }
 
+TEST(Distance, CylinderHullPenetrationMatchesDirectionSearch) {
+  // Penetrating a cylinder and a hull of random points on the forearm ellipsoid: the depth against
+  // a search over the directions where the touching features put it (test::cylinder_polytope_depth),
+  // exits through the lateral surface (no EPA) and through a rim or an end disc (EPA) both covered.
+  constexpr unsigned kSeed = 24;
+  std::mt19937 rng(kSeed);
+  std::uniform_real_distribution<double> offset(-0.12, 0.12);
+  const Cylinder arm{0.06, 0.35};
+  int lateral = 0;
+  int other = 0;
+  for (int k = 0; k < 300 && lateral + other < 60; ++k) {
+    const ConvexPolytope hull = test::ellipsoid_polytope(rng, 24, {0.05, 0.08, 0.25});
+    Isometry3d X_WC = test::random_pose(rng, 0.0);
+    X_WC.translation() = Vector3d(offset(rng), offset(rng), 2.5 * offset(rng));
+    const DistanceResult r = query(arm, X_WC, hull, Isometry3d::Identity());
+    if (!(r.distance < -1e-3 && r.distance > -0.03)) continue;
+    const Vector3d n_C = X_WC.linear().transpose() * r.normal_W;
+    (std::abs(n_C.z()) < 1e-12 ? lateral : other) += 1;
+    const std::vector<Vector3d> v = test::world_vertices(hull, Isometry3d::Identity());
+    const double depth = test::cylinder_polytope_depth(arm.radius, 0.5 * arm.length, X_WC, v, hull);
+    EXPECT_EQ(r.status, DistanceStatus::kPenetrating) << "seed " << kSeed << " case " << k;
+    EXPECT_NEAR(-r.distance, depth, 1e-9) << "seed " << kSeed << " case " << k;
+    EXPECT_LE(r.upper_bound - r.lower_bound, 1e-9) << "seed " << kSeed << " case " << k;
+    // The reported normal separates by the reported depth: the translation along it (closed-form
+    // support of the cylinder, every vertex of the hull) is the depth.
+    const Vector3d u = -r.normal_W;  // the arm (A) leaves along -normal
+    const Vector3d u_C = X_WC.linear().transpose() * r.normal_W;
+    double back = -std::numeric_limits<double>::infinity();
+    for (const auto& p : v) back = std::max(back, p.dot(u));
+    const double along = X_WC.translation().dot(r.normal_W) + arm.radius * std::hypot(u_C.x(), u_C.y()) +
+                         0.5 * arm.length * std::abs(u_C.z()) + back;
+    EXPECT_NEAR(along, -r.distance, 1e-9) << "seed " << kSeed << " case " << k;
+    expect_consistent(r);
+  }
+  EXPECT_GE(lateral, 15);
+  EXPECT_GE(other, 5);
+}
+
 TEST(Distance, WarmStartGivesTheColdAnswer) {
   constexpr unsigned kSeed = 19;
   std::mt19937 rng(kSeed);

@@ -124,6 +124,64 @@ inline double sat_penetration_depth(const std::vector<Eigen::Vector3d>& a, const
   return depth;
 }
 
+// Penetration depth of a cylinder (radius, half_length, along z of X_WC) and a convex polytope (its
+// world vertices) as the smallest separating translation h(u) = h_C(u) + max_j(-v_j·u) over the
+// directions u where it can be least, by the features that touch at the end (no GJK or EPA): minus a
+// face normal of the polytope (the cylinder against a face); the great circle perpendicular to each
+// polytope edge (the cylinder against an edge: a dense sample, then golden-section refinement of
+// the best few); and, for each vertex, the cylinder's radial and axial directions through it.
+// Every value is h at some direction, an upper bound of the depth; the true minimum is among them.
+inline double cylinder_polytope_depth(double radius, double half_length, const Eigen::Isometry3d& X_WC,
+                                      const std::vector<Eigen::Vector3d>& vertices, const ConvexPolytope& polytope) {
+  auto value = [&](const Eigen::Vector3d& u) {
+    const Eigen::Vector3d u_C = X_WC.linear().transpose() * u;
+    double back = -std::numeric_limits<double>::infinity();
+    for (const auto& v : vertices) back = std::max(back, -v.dot(u));
+    return X_WC.translation().dot(u) + radius * std::hypot(u_C.x(), u_C.y()) + half_length * std::abs(u_C.z()) + back;
+  };
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& t : polytope.triangles()) {
+    const Eigen::Vector3d& a = vertices[t[0]];
+    best = std::min(best, value(-(vertices[t[1]] - a).cross(vertices[t[2]] - a).normalized()));
+  }
+  const Eigen::Vector3d axis = X_WC.linear().col(2);
+  for (const auto& v : vertices) {
+    const Eigen::Vector3d off = v - X_WC.translation();
+    const Eigen::Vector3d radial = off - off.dot(axis) * axis;
+    if (radial.norm() > 0.0) best = std::min(best, value(radial.normalized()));
+    best = std::min({best, value(axis), value(-axis)});
+  }
+  constexpr int kSamples = 360;
+  constexpr double kTwoPi = 6.283185307179586;
+  for (int i = 0; i < polytope.vertex_count(); ++i) {
+    for (int j : polytope.neighbours(i)) {
+      if (j < i) continue;
+      const Eigen::Vector3d e = (vertices[j] - vertices[i]).normalized();
+      const Eigen::Vector3d c1 = e.unitOrthogonal();
+      const Eigen::Vector3d c2 = e.cross(c1);
+      auto on_circle = [&](double phi) { return value(std::cos(phi) * c1 + std::sin(phi) * c2); };
+      std::vector<std::pair<double, double>> samples;
+      for (int k = 0; k < kSamples; ++k) samples.emplace_back(on_circle(kTwoPi * k / kSamples), kTwoPi * k / kSamples);
+      std::partial_sort(samples.begin(), samples.begin() + 3, samples.end());
+      for (int s = 0; s < 3; ++s) {
+        double lo = samples[s].second - kTwoPi / kSamples;
+        double hi = samples[s].second + kTwoPi / kSamples;
+        for (int k = 0; k < 70; ++k) {
+          const double m1 = lo + (hi - lo) * 0.381966011250105;
+          const double m2 = hi - (hi - lo) * 0.381966011250105;
+          if (on_circle(m1) < on_circle(m2)) {
+            hi = m2;
+          } else {
+            lo = m1;
+          }
+        }
+        best = std::min({best, samples[s].first, on_circle(0.5 * (lo + hi))});
+      }
+    }
+  }
+  return best;
+}
+
 // Hull of n random points in a box of half-size `half` around the origin.
 inline ConvexPolytope random_polytope(std::mt19937& rng, int n, double half) {
   std::uniform_real_distribution<double> u(-half, half);
