@@ -342,6 +342,30 @@ TEST(Distance, CylinderPairsConvergeToTheTolerance) {
   EXPECT_GT(separated, 1500);
 }
 
+TEST(Distance, SphereInsideACylinderLeavesSideways) {
+  // A sphere whose centre lies inside a cylinder, nearer its lateral surface than its end discs:
+  // the depth is the radii's sum minus the centre's distance from the axis (closed form), with the
+  // sphere as a point core plus a margin and the cylinder padded or not.
+  constexpr unsigned kSeed = 25;
+  std::mt19937 rng(kSeed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Cylinder arm{0.06, 0.35};
+  for (int k = 0; k < 40; ++k) {
+    const double rho = 0.03 + 0.025 * u(rng);
+    const double phi = 3.0 * u(rng);
+    const Vector3d centre(rho * std::cos(phi), rho * std::sin(phi), 0.1 * u(rng));
+    const double radius = 0.02 + 0.01 * u(rng);
+    for (double padding : {0.0, 0.01}) {
+      DistanceCache cache;
+      const DistanceResult r = distance(PlacedShape{arm, at({0.1, 0.2, 0.3}), padding},
+                                        PlacedShape{Sphere{radius}, at(Vector3d(0.1, 0.2, 0.3) + centre)}, {}, cache);
+      EXPECT_NEAR(r.distance, rho - arm.radius - radius - padding, 1e-12) << "seed " << kSeed << " case " << k;
+      EXPECT_EQ(r.status, DistanceStatus::kPenetrating) << "seed " << kSeed << " case " << k;
+      expect_consistent(r);
+    }
+  }
+}
+
 TEST(Distance, CylinderHullPenetrationMatchesDirectionSearch) {
   // Penetrating a cylinder and a hull of random points on the forearm ellipsoid: the depth against
   // a search over the directions where the touching features put it (test::cylinder_polytope_depth),

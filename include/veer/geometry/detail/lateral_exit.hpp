@@ -40,8 +40,18 @@ bool lateral_exit(const A& a, const B& b, const MinkowskiDifference<A, B>& md, d
     options.absolute_tolerance = 0.25 * tolerance;  // the rest of the tolerance is the certificate's
     DistanceCache cache;
     cache.hint_b = hint_b;
+    // B's core (without its margin, which the caller adds): its witness must be a point of the core.
+    const auto& core = [&b]() -> const auto& {
+      if constexpr (requires { b.core; }) {
+        return b.core;
+      } else {
+        return b;
+      }
+    }
+    ();
+    if (core.margin() != 0.0) return false;
     const DistanceResult axis =
-        distance(SegmentSupport{rim.half_length}, Eigen::Isometry3d::Identity(), b, md.pose_of_b(), options, cache);
+        distance(SegmentSupport{rim.half_length}, Eigen::Isometry3d::Identity(), core, md.pose_of_b(), options, cache);
     if (!(axis.distance > 0.0)) return false;  // the axis touches or pierces B (or the query failed)
     // Both witnesses are in A's frame (the segment sits at A's origin). B's is a convex combination
     // of B's support points, so a point of B whatever the accuracy of the query.
