@@ -38,6 +38,7 @@ bool lateral_exit(const A& a, const B& b, const MinkowskiDifference<A, B>& md, d
     const Rim rim = a.rim();
     DistanceOptions options;
     options.absolute_tolerance = 0.25 * tolerance;  // the rest of the tolerance is the certificate's
+    options.cutoff = rim.radius;                    // farther from the axis, no point of B is inside A
     DistanceCache cache;
     cache.hint_b = hint_b;
     // B's core (without its margin, which the caller adds): its witness must be a point of the core.
