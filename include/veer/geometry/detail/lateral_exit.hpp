@@ -29,9 +29,10 @@ namespace detail {
 /// sideways. Upper bound: the support of A ⊖ B along that point's radial direction u. When the two
 /// meet within `tolerance` the exit is along u and the depth is proven; otherwise (B leaves through a
 /// rim or an end disc, or the axis pierces B) EPA decides.
+// Not inlined: distance() stays as lean on its hot (separated, warm) paths as without it.
 template <SupportMap A, SupportMap B>
-bool lateral_exit(const A& a, const B& b, const MinkowskiDifference<A, B>& md, double tolerance, int& hint_a,
-                  int& hint_b, PenetrationResult& r) {
+[[gnu::noinline]] bool lateral_exit(const A& a, const B& b, const MinkowskiDifference<A, B>& md, double tolerance,
+                                    int& hint_a, int& hint_b, PenetrationResult& r) {
   if constexpr (!HasRim<A>) {
     return false;
   } else {
