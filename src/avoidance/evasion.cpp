@@ -1,9 +1,9 @@
 // The step aside (Reason::kEvading). Stopping is safe only where no obstacle is coming. When the arm's own
 // configuration is within the safe distance of where the obstacles may be (the swept volumes of moving ones, the
-// hulls of still ones), it steps aside: to the candidate nearby configuration (EvasionSettings) with the most
-// clearance from where the obstacles may be, at least the safe distance, reached by a straight motion proven to
-// keep the clearance the arm has now (less the slack) from the obstacles where they are and the static
-// clearance; then back to here and on along the path, re-checked every step.
+// hulls of still ones), it steps aside: to the nearby configuration (EvasionSettings) whose forecast clearance
+// (motion_forecast.cpp: the plant's profile against the obstacles moving on) beats braking where the arm is, by a
+// straight motion proven never to close in on the obstacles where they are inside the safe distance; then back
+// to here at the task's speed and on along the path, judged again on every frame.
 #include <algorithm>
 #include <cmath>
 #include <span>
