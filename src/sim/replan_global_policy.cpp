@@ -3,10 +3,10 @@
 #include "replan_global_policy.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <vector>
 
+#include "veer/avoidance/controller.hpp"
 #include "veer/avoidance/joint_bounds.hpp"
 #include "veer/avoidance/obstacle_checker.hpp"
 #include "veer/avoidance/static_obstacles.hpp"
@@ -39,10 +39,6 @@ Decision stop(Decision d, Reason reason) {
   d.speed_factor = 0.0;
   d.path.reset();
   return d;
-}
-
-double seconds_now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 std::vector<geometry::PlacedShape> static_shapes(const Scenario& s) {
@@ -180,7 +176,7 @@ Decision ReplanGlobalPolicy::step(const PolicyInput& in) {
   if (!(in.t_s - set.timestamp_s <= config.camera_latency_s + config.stale_timeout_s)) {
     return stop(std::move(d), Reason::kStaleData);
   }
-  const double t_step = seconds_now();
+  const double t_step = avoidance::steady_seconds();
   if (new_frame) st.octree.set_octree(set.voxels.empty() ? nullptr : set.octree());
   const Eigen::Map<const Eigen::VectorXd> q(in.q.data(), static_cast<Eigen::Index>(dof));
 
@@ -202,7 +198,7 @@ Decision ReplanGlobalPolicy::step(const PolicyInput& in) {
       }
       if (s >= path.length()) break;
     }
-    d.times.path_check_s = seconds_now() - t_step;
+    d.times.path_check_s = avoidance::steady_seconds() - t_step;
     d.times.total_s = d.times.path_check_s;
     if (!st.halted) return d;  // follow
     return stop(std::move(d), Reason::kNoLocalPath);
@@ -218,7 +214,7 @@ Decision ReplanGlobalPolicy::step(const PolicyInput& in) {
   d.replan_attempted = true;
   const planning::PlanResult plan = st.planner.plan(q, st.goal, checker, checker, config.seed + st.plans++);
   d.times.replan_s = plan.total_time_s;
-  d.times.total_s = seconds_now() - t_step;
+  d.times.total_s = avoidance::steady_seconds() - t_step;
   if (plan.status != planning::PlanStatus::kSolved || !plan.path) {
     st.next_plan_s = in.t_s + kReplanDelay_s;
     return stop(std::move(d), Reason::kNoLocalPath);

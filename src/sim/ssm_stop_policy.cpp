@@ -2,10 +2,10 @@
 #include "ssm_stop_policy.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
+#include "veer/avoidance/controller.hpp"
 #include "veer/avoidance/obstacle_motion.hpp"
 #include "veer/avoidance/separation.hpp"
 #include "veer/collision/distance_monitor.hpp"
@@ -27,10 +27,6 @@ Decision stop(Decision d, Reason reason) {
   d.reason = reason;
   d.speed_factor = 0.0;
   return d;
-}
-
-double seconds_now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 // Unit tangent (joint space) of the path's segment at arc length s.
@@ -100,12 +96,12 @@ Decision SsmStopPolicy::step(const PolicyInput& in) {
     return stop(std::move(d), Reason::kStaleData);
   }
 
-  const double t_monitor = seconds_now();
+  const double t_monitor = avoidance::steady_seconds();
   collision::MeasureRequest request;
   request.obstacle_margin_m = config.obstacle_margin_m;
   const collision::MonitorResult& closest =
       st.monitor.measure(std::span<const double>(st.q.data(), static_cast<std::size_t>(dof)), request);
-  d.times.monitor_s = seconds_now() - t_monitor;
+  d.times.monitor_s = avoidance::steady_seconds() - t_monitor;
   d.times.total_s = d.times.monitor_s;
   if (closest.status == collision::MonitorStatus::kNoObstacles) {
     st.stopped_close = st.stopped_separation = false;
