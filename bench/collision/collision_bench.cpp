@@ -5,6 +5,7 @@
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -16,7 +17,10 @@
 #include "veer/collision/distance_monitor.hpp"
 #include "veer/collision/octree_checker.hpp"
 #include "veer/collision/path_checker.hpp"
+#include "veer/perception/concave_split.hpp"
 #include "veer/perception/convex_hull.hpp"
+#include "veer/perception/pipeline_params.hpp"
+#include "veer/perception/voxel_hull.hpp"
 #include "veer/perception/voxel_obstacles.hpp"
 #include "veer/robot/baxter.hpp"
 
@@ -156,7 +160,8 @@ perception::ObstacleSet box_set(const std::vector<test::VoxelBox>& boxes, std::v
 
 // Dense ground truth: whether the arm touches one of `shapes` on `path` (no link point moves more than
 // 0.5 mm between samples).
-bool dense_collides(const Suite& suite, const robot::MotionBound& bound, const std::vector<VectorXd>& path,
+template <class AnySuite>
+bool dense_collides(const AnySuite& suite, const robot::MotionBound& bound, const std::vector<VectorXd>& path,
                     const std::vector<geometry::PlacedShape>& shapes) {
   return test::dense_truth(suite.robot.chain, suite.robot.collision, bound, path, shapes, 0.0, 5e-4).collides;
 }
@@ -314,6 +319,158 @@ BENCHMARK_CAPTURE(BM_PathSuite, fixed_safe, fixed(1.0), Step::kSafeOnSuite)
     ->Name("path_check/fixed_no_miss_on_suite/veer");
 BENCHMARK_CAPTURE(BM_PathSuite, fixed_coarse, fixed(0.4), Step::kGiven)->Name("path_check/fixed_0.4rad/veer");
 
+// The concave suite: the same arm and random paths, each passing through the corner of an L of two 2 cm rods
+// (30 to 45 cm long, one cluster), 8 to 16 cm from both rods at the point where a link shape passes: the L's
+// convex hull covers that point, the rods may or may not be touched (dense ground truth decides). `whole` is
+// the L as one obstacle (its hull, as the pipeline gave it before), `parts` the same voxels split into convex
+// parts by perception::ConcaveSplit at the pipeline's default gap.
+struct ConcaveCase {
+  std::vector<VectorXd> path;
+  perception::ObstacleSet whole;
+  perception::ObstacleSet parts;       // split at the pipeline's default gap
+  perception::ObstacleSet fine_parts;  // split at a 4 cm gap
+  bool collides{false};
+};
+
+struct ConcaveSuite {
+  robot::RobotModel robot = robot::baxter_arm(robot::BaxterArm::kLeft);
+  std::vector<ConcaveCase> cases;
+  int colliding{0};
+  double parts_per_case{0.0};
+  double fine_parts_per_case{0.0};
+};
+
+// `keys` (one cluster) as obstacles of `out`: split into convex parts at `gap_m` when concave, whole otherwise.
+void add_split(std::vector<perception::VoxelKey>& keys, double gap_m, perception::ObstacleSet& out) {
+  perception::ConcaveSplit split(perception::InnerDeletion::kFast, perception::HullMethod::kExact);
+  perception::SplitOptions options;
+  options.max_gap_m = gap_m;
+  std::vector<perception::ClusterPart> parts;
+  out.resolution_m = kVoxel;
+  out.status = perception::FrameStatus::kOk;
+  if (!split.concave(perception::voxel_hull(keys, kVoxel), keys, kVoxel, gap_m)) {
+    perception::add_voxel_obstacle(keys, out);
+    return;
+  }
+  split.run(keys, kVoxel, options, parts);
+  for (const auto& part : parts) {
+    perception::add_voxel_obstacle(
+        std::span<const perception::VoxelKey>(keys.data() + part.first_voxel, part.voxel_count), out);
+  }
+}
+
+void add_box_keys(const test::VoxelBox& b, std::vector<perception::VoxelKey>& keys) {
+  for (int x = b.lo.x(); x <= b.hi.x(); ++x)
+    for (int y = b.lo.y(); y <= b.hi.y(); ++y)
+      for (int z = b.lo.z(); z <= b.hi.z(); ++z)
+        keys.push_back({static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), static_cast<std::uint16_t>(z)});
+}
+
+const ConcaveSuite& concave_suite() {
+  static const ConcaveSuite s = [] {
+    ConcaveSuite suite;
+    const auto& chain = suite.robot.chain;
+    const robot::MotionBound bound(chain, suite.robot.collision);
+    robot::LinkPoses poses(chain);
+    for (unsigned seed = 1; suite.cases.size() < 60 && seed < 1000; ++seed) {
+      std::mt19937 rng(seed);
+      std::uniform_real_distribution<double> unit(0.0, 1.0);
+      auto random_q = [&] {
+        VectorXd q(7);
+        for (int j = 0; j < 7; ++j) {
+          q[j] =
+              chain.lower_limits()[j] + (0.2 + 0.6 * unit(rng)) * (chain.upper_limits()[j] - chain.lower_limits()[j]);
+        }
+        return q;
+      };
+      ConcaveCase c;
+      c.path = {random_q()};
+      VectorXd step = random_q() - c.path.back();
+      step *= 0.6 / std::max(0.6, step.norm());
+      c.path.push_back(c.path.back() + step);
+      const auto& shape = suite.robot.collision.shapes[static_cast<int>(unit(rng) * 9.99)];
+      auto centre_at = [&](double g) {
+        const VectorXd q = c.path[0] + g * (c.path[1] - c.path[0]);
+        robot::forward_kinematics(chain, std::span<const double>(q.data(), 7), poses);
+        return Vector3d((poses.X_WL[shape.link] * shape.X_LS).translation());
+      };
+      const double f = 0.3 + 0.4 * unit(rng);
+      const Vector3d p = centre_at(f);
+      int across = 0;
+      (centre_at(f + 1e-3) - p).cwiseAbs().maxCoeff(&across);
+      // The L lies across the motion: its legs along the other two axes, its corner beyond p on both.
+      const int a = (across + 1) % 3, b = (across + 2) % 3;
+      const double gap_a = 0.08 + 0.08 * unit(rng), gap_b = 0.08 + 0.08 * unit(rng);
+      const double length = 0.30 + 0.15 * unit(rng);
+      const double sa = unit(rng) < 0.5 ? 1.0 : -1.0, sb = unit(rng) < 0.5 ? 1.0 : -1.0;
+      Vector3d corner = p;
+      corner[a] += sa * gap_a;
+      corner[b] += sb * gap_b;
+      auto rod = [&](int along, double sign) {
+        Vector3d end = corner;
+        end[along] -= sign * length;
+        return test::voxel_box(corner.cwiseMin(end) - Vector3d::Constant(0.01),
+                               corner.cwiseMax(end) + Vector3d::Constant(0.01), kVoxel);
+      };
+      const std::vector<test::VoxelBox> rods = {rod(a, sa), rod(b, sb)};
+      std::vector<geometry::PlacedShape> shapes;
+      for (const auto& r : rods) shapes.push_back(r.shape(kVoxel));
+      if (dense_collides(suite, bound, {c.path[0], c.path[0]}, shapes)) continue;  // the arm starts clear
+      std::vector<perception::VoxelKey> keys;
+      for (const auto& r : rods) add_box_keys(r, keys);
+      std::sort(keys.begin(), keys.end());
+      keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+      c.whole.resolution_m = kVoxel;
+      c.whole.status = perception::FrameStatus::kOk;
+      perception::add_voxel_obstacle(keys, c.whole);
+      add_split(keys, perception::PipelineParams{}.max_hull_gap_m, c.parts);
+      add_split(keys, 0.04, c.fine_parts);
+      suite.parts_per_case += static_cast<double>(c.parts.obstacles.size());
+      suite.fine_parts_per_case += static_cast<double>(c.fine_parts.obstacles.size());
+      c.collides = dense_collides(suite, bound, c.path, shapes);
+      suite.colliding += c.collides;
+      suite.cases.push_back(std::move(c));
+    }
+    suite.parts_per_case /= static_cast<double>(suite.cases.size());
+    suite.fine_parts_per_case /= static_cast<double>(suite.cases.size());
+    return suite;
+  }();
+  return s;
+}
+
+enum class Hulls { kWhole, kParts, kFineParts };
+
+void BM_ConcaveSuite(benchmark::State& state, collision::PathCheckOptions options, Hulls hulls) {
+  const ConcaveSuite& s = concave_suite();
+  collision::PathChecker checker(s.robot.chain, s.robot.collision);
+  double checks = 0.0, octree_checks = 0.0, paths = 0.0;
+  int missed = 0, false_alarms = 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const ConcaveCase& c = s.cases[i];
+    const perception::ObstacleSet& set =
+        hulls == Hulls::kWhole ? c.whole : (hulls == Hulls::kParts ? c.parts : c.fine_parts);
+    const collision::PathCheckResult& r = checker.check(c.path, {}, set, options);
+    const bool hit = r.status == collision::PathStatus::kCollision;
+    checks += r.checks;
+    octree_checks += r.octree_checks;
+    paths += 1.0;
+    if (paths <= static_cast<double>(s.cases.size())) {
+      missed += c.collides && !hit;
+      false_alarms += !c.collides && hit;
+    }
+    i = (i + 1) % s.cases.size();
+  }
+  state.counters["checks_per_path"] = checks / paths;
+  state.counters["octree_checks_per_path"] = octree_checks / paths;
+  state.counters["missed"] = missed;
+  state.counters["false_alarms"] = false_alarms;
+  state.counters["colliding_paths"] = s.colliding;
+  state.counters["paths"] = static_cast<double>(s.cases.size());
+  state.counters["hulls_per_path"] =
+      hulls == Hulls::kWhole ? 1.0 : (hulls == Hulls::kParts ? s.parts_per_case : s.fine_parts_per_case);
+}
+
 // ---------------------------------------------------------------------------------------------
 // One configuration of the arm against a voxel blob (2 cm voxels, about 800 voxels) 5 cm away: the
 // hull clearance by GJK (what sets the steps), FCL collide against the octree (what confirms a
@@ -397,5 +554,15 @@ BENCHMARK_CAPTURE(BM_OctreeCollide, grown, 0.06)->Name("octree_query/arm_vs_blob
 BENCHMARK(BM_OctreeDistance)->Name("octree_query/arm_vs_blob_5cm/fcl_distance");
 
 }  // namespace
+
+BENCHMARK_CAPTURE(BM_ConcaveSuite, whole, adaptive(false), Hulls::kWhole)->Name("path_check_concave/whole_hull/veer");
+BENCHMARK_CAPTURE(BM_ConcaveSuite, whole_octree, adaptive(true), Hulls::kWhole)
+    ->Name("path_check_concave/whole_hull+octree/veer");
+BENCHMARK_CAPTURE(BM_ConcaveSuite, parts, adaptive(false), Hulls::kParts)
+    ->Name("path_check_concave/convex_parts_default_gap/veer");
+BENCHMARK_CAPTURE(BM_ConcaveSuite, fine_parts, adaptive(false), Hulls::kFineParts)
+    ->Name("path_check_concave/convex_parts_4cm_gap/veer");
+BENCHMARK_CAPTURE(BM_ConcaveSuite, fine_parts_octree, adaptive(true), Hulls::kFineParts)
+    ->Name("path_check_concave/convex_parts_4cm_gap+octree/veer");
 
 BENCHMARK_MAIN();

@@ -5,6 +5,7 @@ veer_add_layer(perception
   SOURCES
     camera_model.cpp
     cluster_deletion.cpp
+    concave_split.cpp
     convex_hull.cpp
     depth_projection.cpp
     inner_voxel_deletion.cpp

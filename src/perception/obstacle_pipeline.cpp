@@ -32,7 +32,8 @@ ObstaclePipeline::ObstaclePipeline(const PipelineParams& params)
       background_(params_.crop_W, params_.resolution_m, params_.static_dilation_voxels, params_.static_padding_m),
       workspace_(params_.crop_W),
       voxeliser_(params_.crop_W, params_.resolution_m),
-      deletion_(params_.inner_deletion) {}
+      deletion_(params_.inner_deletion),
+      split_(params_.inner_deletion, params_.hull_method) {}
 
 ObstaclePipeline::~ObstaclePipeline() = default;
 ObstaclePipeline::ObstaclePipeline(ObstaclePipeline&&) noexcept = default;
@@ -175,11 +176,36 @@ FrameStatus ObstaclePipeline::finish_prepare(ObstacleSet& out) {
   return out.status = FrameStatus::kOk;
 }
 
+std::span<VoxelKey> ObstaclePipeline::cluster_voxels(const ClusterSummary& cluster, ObstacleSet& out) {
+  return std::span<VoxelKey>(out.voxels)
+      .subspan(static_cast<std::size_t>(cluster.first_voxel), static_cast<std::size_t>(cluster.voxel_count));
+}
+
+bool ObstaclePipeline::splittable(const ClusterSummary& cluster) const {
+  return params_.max_hull_parts >= 2 && cluster.voxel_count >= 2 * params_.min_hull_part_voxels;
+}
+
+void ObstaclePipeline::add_parts(const ClusterSummary& cluster, ObstacleSet& out) {
+  SplitOptions options;
+  options.max_gap_m = params_.max_hull_gap_m;
+  options.max_parts = params_.max_hull_parts;
+  options.min_part_voxels = params_.min_hull_part_voxels;
+  split_.run(cluster_voxels(cluster, out), params_.resolution_m, options, parts_);
+  ++out.counts.split_clusters;
+  for (ClusterPart& part : parts_) {
+    if (part.hull_fallback) out.status = FrameStatus::kHullFallback;
+    out.obstacles.push_back({std::move(part.hull_W), part.centroid_W, part.aabb_W, part.voxel_count, part.survivors,
+                             cluster.first_voxel + part.first_voxel});
+    out.counts.hull_vertices += out.obstacles.back().hull_W.vertex_count();
+  }
+}
+
 FrameStatus ObstaclePipeline::build_hulls(ObstacleSet& out) {
   if (out.status != FrameStatus::kOk) return out.status;
   const double start = now_s();
   out.obstacles.clear();
   out.counts.hull_vertices = 0;
+  out.counts.split_clusters = 0;
   const std::span<const ClusterSummary> clusters = clusters_.clusters();
   for (std::size_t k = 0; k < clusters.size(); ++k) {
     const ClusterSummary& cluster = clusters[k];
@@ -189,6 +215,11 @@ FrameStatus ObstaclePipeline::build_hulls(ObstacleSet& out) {
       // Still conservative: the box contains every voxel cube of the cluster.
       out.status = FrameStatus::kHullFallback;
       hull = box_hull(cluster.aabb_W);
+    }
+    if (splittable(cluster) &&
+        split_.concave(*hull, cluster_voxels(cluster, out), params_.resolution_m, params_.max_hull_gap_m)) {
+      add_parts(cluster, out);
+      continue;
     }
     out.obstacles.push_back({std::move(*hull), cluster.centroid_W, cluster.aabb_W, cluster.voxel_count,
                              static_cast<int>(survivors.size()), cluster.first_voxel});

@@ -23,6 +23,9 @@ void PipelineParams::validate() const {
   if (!(static_padding_m >= 0.0 && std::isfinite(static_padding_m))) fail("static_padding_m must be >= 0");
   if (static_dilation_voxels < 0 || static_dilation_voxels > 8) fail("static_dilation_voxels must be in 0..8");
   if (!(max_blind_fraction >= 0.0 && max_blind_fraction <= 1.0)) fail("max_blind_fraction must lie in [0, 1]");
+  if (!(max_hull_gap_m > 0.0)) fail("max_hull_gap_m must be positive (infinity: never split)");
+  if (max_hull_parts < 1) fail("max_hull_parts must be at least 1");
+  if (min_hull_part_voxels < 1) fail("min_hull_part_voxels must be at least 1");
   if (!(cloud_min_range_m >= 0.0) || !(cloud_max_range_m > cloud_min_range_m)) {
     fail("cloud range must satisfy 0 <= cloud_min_range_m < cloud_max_range_m");
   }

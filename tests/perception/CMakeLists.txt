@@ -9,6 +9,7 @@ veer_add_test(perception_test
   SOURCES
     camera_model_test.cpp
     cluster_deletion_test.cpp
+    concave_split_test.cpp
     convex_hull_test.cpp
     depth_projection_test.cpp
     inner_voxel_deletion_test.cpp

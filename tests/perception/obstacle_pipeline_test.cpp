@@ -237,9 +237,10 @@ TEST(ObstaclePipeline, StaticShapesCropAndBadFrames) {
   ObstacleSet out;
   ASSERT_EQ(pipeline.process(f.image, f.camera, f.scene.X_WC, f.scene.robot, 0.0, out), FrameStatus::kOk);
   EXPECT_EQ(out.obstacles.size(), 1u);
-  // Without self filtering, the robot becomes an obstacle of its own.
+  // Without self filtering, the robot becomes an obstacle of its own (a concave one, split into parts).
   ASSERT_EQ(pipeline.process(f.image, f.camera, f.scene.X_WC, {}, 0.0, out), FrameStatus::kOk);
-  EXPECT_EQ(out.obstacles.size(), 2u);
+  EXPECT_EQ(out.counts.clusters, 2);
+  EXPECT_GE(out.obstacles.size(), 2u);
   EXPECT_EQ(out.counts.self_removed, 0);
 
   DepthImage wrong = f.image;
@@ -301,7 +302,11 @@ TEST(ObstaclePipeline, FivePeopleCloudGivesSeveralObstacles) {
   }
   EXPECT_EQ(voxels + out.counts.noise_voxels, out.counts.voxels);
 
-  // Qhull, as the published method runs it, gives every cluster the same hull vertices as the exact default.
+  // Qhull, as the published method runs it, gives every cluster the same hull vertices as the exact default
+  // (whole clusters: the two triangulate coplanar faces differently, so a split could differ).
+  params.max_hull_gap_m = std::numeric_limits<double>::infinity();
+  ObstaclePipeline whole(params);
+  ASSERT_EQ(whole.process(cloud, Eigen::Isometry3d::Identity(), {}, 0.0, out), FrameStatus::kOk);
   params.hull_method = HullMethod::kQhull;
   ObstaclePipeline with_qhull(params);
   ObstacleSet q;

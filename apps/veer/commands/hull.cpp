@@ -29,6 +29,7 @@ struct HullOptions {
   std::string inner{"fast"};
   std::string hull{"exact"};
   int min_cluster{5};
+  double max_hull_gap{perception::PipelineParams{}.max_hull_gap_m};
   bool json{false};
 };
 
@@ -89,6 +90,7 @@ void run_hull(const HullOptions& o) {
   params.inner_deletion = parse_inner(o.inner);
   params.hull_method = parse_hull(o.hull);
   params.min_cluster_voxels = o.min_cluster;
+  params.max_hull_gap_m = o.max_hull_gap;
   if (o.crop.empty()) {
     // No crop asked for: a box as large as the octree's key range allows at this resolution.
     const double reach = std::min(100.0, 0.9 * perception::kVoxelKeyOffset * o.resolution);
@@ -146,6 +148,7 @@ void run_hull(const HullOptions& o) {
     j["voxels"] = c.voxels;
     j["noise_clusters"] = c.noise_clusters;
     j["noise_voxels"] = c.noise_voxels;
+    j["split_clusters"] = c.split_clusters;
     j["times_ms"] = {{"filter", 1e3 * t.filter_s},
                      {"voxelize", 1e3 * t.voxelize_s},
                      {"cluster", 1e3 * t.cluster_s},
@@ -168,9 +171,10 @@ void run_hull(const HullOptions& o) {
   std::printf("%s: %ld points in, %ld valid (%ld invalid, %ld out of range), %ld cropped, %ld obstacle points\n",
               o.input.c_str(), c.points_in, c.valid, c.invalid, c.out_of_range, c.cropped, c.obstacle_points);
   std::printf(
-      "%ld voxels at %.3f m, %zu clusters (%ld noise clusters, %ld voxels, dropped), inner deletion: %s, hull: %s\n",
-      c.voxels, out.resolution_m, out.obstacles.size(), c.noise_clusters, c.noise_voxels, o.inner.c_str(),
-      o.hull.c_str());
+      "%ld voxels at %.3f m, %zu clusters (%ld noise clusters, %ld voxels, dropped; %ld concave ones split into "
+      "convex parts), inner deletion: %s, hull: %s\n",
+      c.voxels, out.resolution_m, out.obstacles.size(), c.noise_clusters, c.noise_voxels, c.split_clusters,
+      o.inner.c_str(), o.hull.c_str());
   std::printf("%-8s %8s %14s %9s %7s %12s\n", "cluster", "voxels", "after_deletion", "vertices", "faces", "volume_m3");
   for (std::size_t i = 0; i < out.obstacles.size(); ++i) {
     const auto& ob = out.obstacles[i];
@@ -198,6 +202,9 @@ void register_hull(CLI::App& app, Context& /*context*/) {
   cmd->add_option("--inner", o->inner, "Inner-voxel deletion: paper, fast or none (default fast)");
   cmd->add_option("--hull", o->hull, "Hull of each cluster: exact (integer QuickHull) or qhull (default exact)");
   cmd->add_option("--min-cluster", o->min_cluster, "Clusters with fewer voxels are noise (default 5)");
+  cmd->add_option("--max-hull-gap", o->max_hull_gap,
+                  "Split a cluster into convex parts when a point of its hull is farther than this from all its "
+                  "voxels, metres (default 0.12; inf: never)");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o] { run_hull(*o); });
 }

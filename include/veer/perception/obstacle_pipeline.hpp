@@ -8,6 +8,7 @@
 #include "veer/geometry/shape.hpp"
 #include "veer/perception/camera_model.hpp"
 #include "veer/perception/cluster_deletion.hpp"
+#include "veer/perception/concave_split.hpp"
 #include "veer/perception/depth_image.hpp"
 #include "veer/perception/depth_projection.hpp"
 #include "veer/perception/inner_voxel_deletion.hpp"
@@ -99,6 +100,12 @@ class ObstaclePipeline {
   // False for a non-finite timestamp or one older than the last accepted one; accepts it otherwise.
   bool accept_timestamp(double timestamp_s);
   FrameStatus finish_prepare(ObstacleSet& out);
+  // The voxels of `cluster` in out.voxels.
+  static std::span<VoxelKey> cluster_voxels(const ClusterSummary& cluster, ObstacleSet& out);
+  // Whether `cluster` is large enough to be split into convex parts at all.
+  [[nodiscard]] bool splittable(const ClusterSummary& cluster) const;
+  // Splits the concave `cluster` and adds its parts to out.obstacles.
+  void add_parts(const ClusterSummary& cluster, ObstacleSet& out);
 
   PipelineParams params_;
   double inverse_resolution_;
@@ -110,6 +117,8 @@ class ObstaclePipeline {
   Voxeliser voxeliser_;
   ObstacleClusters clusters_;
   ClusterDeletion deletion_;
+  ConcaveSplit split_;
+  std::vector<ClusterPart> parts_;
   // Per-frame workspace.
   std::vector<Eigen::Vector3f> points_W_;
   std::vector<VoxelKey> point_keys_;

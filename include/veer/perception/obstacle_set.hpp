@@ -62,7 +62,8 @@ struct FrameCounts {
   long self_removed{0};           ///< points on the robot (inside its padded link shapes)
   long obstacle_points{0};        ///< points left for the octree
   long voxels{0};                 ///< occupied voxels of those points
-  long clusters{0};               ///< clusters kept as obstacles
+  long clusters{0};               ///< clusters kept (each one obstacle, or several when split)
+  long split_clusters{0};         ///< of those, the concave ones split into convex parts (ConcaveSplit)
   long noise_clusters{0};         ///< clusters dropped as smaller than the minimum
   long noise_voxels{0};           ///< voxels of the dropped clusters
   long voxels_after_deletion{0};  ///< over all obstacles: points given to QuickHull

@@ -24,6 +24,12 @@ struct PipelineParams {
   /// Depth frames whose blind fraction (the share of the workspace's pixels that show nothing of it,
   /// WorkspaceView) exceeds this are kBlind; 1 never. Default justified in docs/perception.md.
   double max_blind_fraction{0.3};
+  /// Metres, > 0 (+infinity: never): a cluster whose hull has a point farther than this from all its voxels is
+  /// split into convex parts (ConcaveSplit), so that the hull of a concave object does not cover free space.
+  /// Default justified in docs/perception.md.
+  double max_hull_gap_m{0.20};
+  int max_hull_parts{16};       ///< parts per split cluster, >= 1 (1: never split)
+  int min_hull_part_voxels{8};  ///< a piece of fewer than twice this many voxels is not cut again, >= 1
 
   /// Throws veer::InputError naming the field when a setting is unusable (non-positive resolution,
   /// empty or non-finite crop box, crop box beyond the octree's key range, negative padding, ...).
