@@ -150,8 +150,14 @@ Evasion evade(ControllerContext& c, ControllerMemory& m, const ControllerInput& 
   if (under_way && chosen == 0) return keep_going();
   const Eigen::VectorXd& target = candidates[static_cast<std::size_t>(chosen)];
   std::vector<Eigen::VectorXd> waypoints = {q, target, q};
+  // Then the rest of the path after the arm's position; at the path's end, the end itself: the arm may be short
+  // of it (it lags its command), and the way back must still arrive there.
   const planning::JointPath rest = path.sub_path(here);
-  waypoints.insert(waypoints.end(), rest.waypoints().begin() + 1, rest.waypoints().end());
+  if (rest.waypoint_count() == 1) {
+    waypoints.push_back(rest.waypoint(0));
+  } else {
+    waypoints.insert(waypoints.end(), rest.waypoints().begin() + 1, rest.waypoints().end());
+  }
   m.evasion_target = target;
   d = issue(m, std::move(d), std::move(waypoints), Reason::kEvading);
   d.path_speed_scale = c.config.evade_speed_scale;

@@ -52,7 +52,11 @@ Decision replan(ControllerContext& c, ControllerMemory& m, const ControllerInput
   ReplanProblem& problem = d.replan.emplace();
   problem.start = q;
   problem.local_goal = goal.q;
-  problem.clearance_m = required;
+  // The path's goal as the local goal may be closer than the path clearance (it needs no room to move on): the
+  // local path keeps what the goal has.
+  problem.clearance_m = goal.status == planning::LocalGoalStatus::kGoal
+                            ? std::clamp(goal.clearance_m - kClearanceSlack, c.config.stop_distance_m, required)
+                            : required;
   problem.obstacle_margin_m = c.config.obstacle_margin_m;
   problem.static_clearance_m =
       c.static_requirement(std::min(c.checker.static_clearance(q), c.checker.static_clearance(goal.q)));

@@ -60,7 +60,8 @@ LocalGoal find_local_goal(const JointPath& path, const PathPosition& collision, 
     ++out.samples;
     const bool clear = out.clearance_m >= required;  // false for NaN: unknown is not clear
     if (s >= end) {
-      out.status = clear ? LocalGoalStatus::kGoal : LocalGoalStatus::kGoalBlocked;
+      // The arm stops at the path's goal: the margin, room to move on from a local goal, is not needed there.
+      out.status = out.clearance_m >= options.safe_distance_m ? LocalGoalStatus::kGoal : LocalGoalStatus::kGoalBlocked;
       return out;
     }
     if (clear) {

@@ -59,6 +59,27 @@ TEST(LocalGoal, GoalIsTheCandidateWhenNothingBeforeItIsClear) {
   EXPECT_EQ(find_local_goal(path, PathPosition{0, 0.5}, unknown, o).status, LocalGoalStatus::kGoalBlocked);
 }
 
+TEST(LocalGoal, ThePathsGoalNeedsTheSafeDistanceButNotTheMargin) {
+  // The arm stops at the path's goal: a goal between the safe distance and safe distance + margin is reachable,
+  // one below the safe distance is not; a configuration before the goal still needs the margin.
+  const JointPath path({v1(0.0), v1(1.0), v1(2.0)});
+  LocalGoalOptions o;
+  o.safe_distance_m = 0.1;
+  o.margin_m = 0.05;
+  for (const double at_goal : {0.12, 0.1, 0.099}) {
+    SCOPED_TRACE(testing::Message() << "clearance at the goal " << at_goal);
+    // Rising to `at_goal` at the end: nothing before it reaches safe distance + margin.
+    const auto rising = [at_goal](const Eigen::VectorXd& q) { return at_goal - 0.05 * (2.0 - q(0)); };
+    const LocalGoal g = find_local_goal(path, PathPosition{0, 0.5}, rising, o);
+    EXPECT_EQ(g.status, at_goal >= o.safe_distance_m ? LocalGoalStatus::kGoal : LocalGoalStatus::kGoalBlocked);
+    EXPECT_EQ(g.q, path.back());
+  }
+  const auto wide = [](const Eigen::VectorXd& q) { return q(0) < 1.5 ? 0.0 : 0.16; };
+  const LocalGoal before = find_local_goal(path, PathPosition{0, 0.5}, wide, o);
+  EXPECT_EQ(before.status, LocalGoalStatus::kFound);
+  EXPECT_LT(before.s, 2.0);
+}
+
 TEST(LocalGoal, SampleLimitAndBadOptionsFailSafe) {
   const JointPath path({v1(0.0), v1(10.0)});
   LocalGoalOptions o;

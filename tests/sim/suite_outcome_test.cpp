@@ -30,9 +30,7 @@ std::vector<std::string> suite_files() {
 
 // Scenarios whose feasible goal the controller does not reach yet, and why. Safety is asserted for them as for
 // every other; that the goal stays unreached is asserted too, so that the day it is reached this list must shrink.
-const std::map<std::string, std::string> kGoalNotReachedYet = {
-    {"v_bar.yaml", "a concave obstacle: its convex hull covers the arc and the local goal search sees only hulls"},
-};
+const std::map<std::string, std::string> kGoalNotReachedYet = {};
 
 class SuiteOutcome : public testing::TestWithParam<std::string> {};
 

@@ -50,7 +50,8 @@ struct LocalGoal {
 
 /// The local goal: the first configuration on `path` after `collision` (the predicted collision)
 /// whose clearance is at least safe_distance_m + margin_m; when there is none before the end, the
-/// path's goal is the candidate (status kGoal or kGoalBlocked).
+/// path's goal is the candidate: kGoal when its clearance is at least safe_distance_m (the arm stops there, so it
+/// needs no margin to move on), kGoalBlocked otherwise.
 ///
 /// Rule: walk forward from the collision. At a sample with clearance d below the required
 /// r = safe_distance + margin, every robot point must move by at least r - d before the clearance
