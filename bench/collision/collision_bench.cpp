@@ -348,7 +348,7 @@ void add_split(std::vector<perception::VoxelKey>& keys, double gap_m, perception
   std::vector<perception::ClusterPart> parts;
   out.resolution_m = kVoxel;
   out.status = perception::FrameStatus::kOk;
-  if (!split.concave(perception::voxel_hull(keys, kVoxel), keys, kVoxel, gap_m)) {
+  if (!split.concave(perception::voxel_hull(keys, kVoxel), keys, keys, kVoxel, options)) {
     perception::add_voxel_obstacle(keys, out);
     return;
   }

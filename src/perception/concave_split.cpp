@@ -28,8 +28,49 @@ double cube_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& c, double 
 ConcaveSplit::ConcaveSplit(InnerDeletion deletion, HullMethod hull_method)
     : deletion_(deletion), hull_method_(hull_method) {}
 
-bool ConcaveSplit::concave(const geometry::ConvexPolytope& hull, std::span<const VoxelKey> voxels, double resolution_m,
-                           double max_gap_m) {
+bool ConcaveSplit::concave(const geometry::ConvexPolytope& hull, std::span<const VoxelKey> voxels,
+                           std::span<const VoxelKey> occluders, double resolution_m, const SplitOptions& options) {
+  set_occluders(occluders, resolution_m);
+  return judge(hull, voxels, resolution_m, options);
+}
+
+void ConcaveSplit::set_occluders(std::span<const VoxelKey> occluders, double resolution_m) {
+  occluders_.clear();
+  occluder_box_.setEmpty();
+  for (const VoxelKey& k : occluders) {
+    occluders_.push_back(k.packed());
+    occluder_box_.extend(voxel_centre(k, resolution_m));
+  }
+  std::sort(occluders_.begin(), occluders_.end());
+  if (!occluder_box_.isEmpty()) {
+    const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * resolution_m);
+    occluder_box_ = Eigen::AlignedBox3d(occluder_box_.min() - half, occluder_box_.max() + half);
+  }
+}
+
+bool ConcaveSplit::occluded(const Eigen::Vector3d& p, const Eigen::Vector3d& viewpoint, double resolution_m) const {
+  const Eigen::Vector3d towards = viewpoint - p;
+  const double length = towards.norm();
+  if (!(length > 0.0)) return false;
+  const Eigen::Vector3d d = towards / length;
+  // Only the stretch inside the occluders' box can meet one (slab test), walked at half a voxel.
+  double t_out = length;
+  for (int i = 0; i < 3; ++i) {
+    if (d[i] > 0.0) t_out = std::min(t_out, (occluder_box_.max()[i] - p[i]) / d[i]);
+    if (d[i] < 0.0) t_out = std::min(t_out, (occluder_box_.min()[i] - p[i]) / d[i]);
+  }
+  const double inverse = 1.0 / resolution_m;
+  for (double t = 0.0; t <= t_out; t += 0.5 * resolution_m) {
+    VoxelKey key;
+    if (!voxel_key((p + t * d).cast<float>(), inverse, key)) continue;
+    if (std::binary_search(occluders_.begin(), occluders_.end(), key.packed())) return true;
+  }
+  return false;
+}
+
+bool ConcaveSplit::judge(const geometry::ConvexPolytope& hull, std::span<const VoxelKey> voxels, double resolution_m,
+                         const SplitOptions& options) {
+  const double max_gap_m = options.max_gap_m;
   if (!(max_gap_m < std::numeric_limits<double>::infinity()) || voxels.empty()) return false;
   // Points of the hull's surface far from its vertices: triangle centroids and edge midpoints.
   const auto vertices = hull.vertices();
@@ -67,7 +108,8 @@ bool ConcaveSplit::concave(const geometry::ConvexPolytope& hull, std::span<const
         }
       }
     }
-    if (!near) return true;
+    if (near) continue;
+    if (!options.viewpoint_W || !occluded(p, *options.viewpoint_W, resolution_m)) return true;
   }
   return false;
 }
@@ -145,6 +187,7 @@ void ConcaveSplit::run(std::span<VoxelKey> voxels, double resolution_m, const Sp
   pending_.clear();
   const Range whole{0, static_cast<int>(voxels.size())};
   if (voxels.empty()) return;
+  set_occluders(voxels, resolution_m);  // the whole cluster hides what lies behind it from every part
   if (!cut(voxels, whole, resolution_m)) {
     parts.push_back(make_part(voxels, whole, resolution_m));
     return;
@@ -157,8 +200,8 @@ void ConcaveSplit::run(std::span<VoxelKey> voxels, double resolution_m, const Sp
     ClusterPart part = make_part(voxels, r, resolution_m);
     const bool room = static_cast<int>(parts.size() + pending_.size()) + 2 <= options.max_parts;
     if (room && r.count >= 2 * options.min_part_voxels &&
-        concave(part.hull_W, voxels.subspan(static_cast<std::size_t>(r.first), static_cast<std::size_t>(r.count)),
-                resolution_m, options.max_gap_m)) {
+        judge(part.hull_W, voxels.subspan(static_cast<std::size_t>(r.first), static_cast<std::size_t>(r.count)),
+              resolution_m, options)) {
       const std::size_t before = pending_.size();
       if (cut(voxels, r, resolution_m)) {
         std::reverse(pending_.begin() + static_cast<std::ptrdiff_t>(before), pending_.end());

@@ -124,6 +124,7 @@ FrameStatus ObstaclePipeline::prepare(DepthImageView image, const CameraModel& c
                                       std::span<const geometry::PlacedShape> robot_W, double timestamp_s,
                                       ObstacleSet& out) {
   begin_frame(timestamp_s, out);
+  viewpoint_W_ = X_WC.translation();
   if (!projectable(image, camera, X_WC)) return out.status = FrameStatus::kBadInput;
   if (!accept_timestamp(timestamp_s)) return out.status = FrameStatus::kRejectedTimestamp;
   if (!workspace_.matches(image, camera, X_WC)) workspace_.build(image, camera, X_WC);  // a new pose or camera
@@ -141,6 +142,7 @@ FrameStatus ObstaclePipeline::prepare(const PointCloud& cloud, const Eigen::Isom
                                       std::span<const geometry::PlacedShape> robot_W, double timestamp_s,
                                       ObstacleSet& out) {
   begin_frame(timestamp_s, out);
+  viewpoint_W_ = X_WS.translation();
   if (cloud.points.empty() || !X_WS.matrix().allFinite()) return out.status = FrameStatus::kBadInput;
   if (!accept_timestamp(timestamp_s)) return out.status = FrameStatus::kRejectedTimestamp;
   self_.assign(robot_W, params_.self_padding_m);
@@ -181,16 +183,21 @@ std::span<VoxelKey> ObstaclePipeline::cluster_voxels(const ClusterSummary& clust
       .subspan(static_cast<std::size_t>(cluster.first_voxel), static_cast<std::size_t>(cluster.voxel_count));
 }
 
+SplitOptions ObstaclePipeline::split_options() const {
+  SplitOptions options;
+  options.max_gap_m = params_.max_hull_gap_m;
+  options.max_parts = params_.max_hull_parts;
+  options.min_part_voxels = params_.min_hull_part_voxels;
+  options.viewpoint_W = viewpoint_W_;
+  return options;
+}
+
 bool ObstaclePipeline::splittable(const ClusterSummary& cluster) const {
   return params_.max_hull_parts >= 2 && cluster.voxel_count >= 2 * params_.min_hull_part_voxels;
 }
 
 void ObstaclePipeline::add_parts(const ClusterSummary& cluster, ObstacleSet& out) {
-  SplitOptions options;
-  options.max_gap_m = params_.max_hull_gap_m;
-  options.max_parts = params_.max_hull_parts;
-  options.min_part_voxels = params_.min_hull_part_voxels;
-  split_.run(cluster_voxels(cluster, out), params_.resolution_m, options, parts_);
+  split_.run(cluster_voxels(cluster, out), params_.resolution_m, split_options(), parts_);
   ++out.counts.split_clusters;
   for (ClusterPart& part : parts_) {
     if (part.hull_fallback) out.status = FrameStatus::kHullFallback;
@@ -216,8 +223,8 @@ FrameStatus ObstaclePipeline::build_hulls(ObstacleSet& out) {
       out.status = FrameStatus::kHullFallback;
       hull = box_hull(cluster.aabb_W);
     }
-    if (splittable(cluster) &&
-        split_.concave(*hull, cluster_voxels(cluster, out), params_.resolution_m, params_.max_hull_gap_m)) {
+    if (splittable(cluster) && split_.concave(*hull, cluster_voxels(cluster, out), cluster_voxels(cluster, out),
+                                              params_.resolution_m, split_options())) {
       add_parts(cluster, out);
       continue;
     }

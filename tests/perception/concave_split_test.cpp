@@ -44,6 +44,22 @@ std::vector<VoxelKey> box_shape(int nx, int ny, int nz) {
   return keys;
 }
 
+SplitOptions gap(double max_gap_m) {
+  SplitOptions o;
+  o.max_gap_m = max_gap_m;
+  return o;
+}
+
+// What a sensor at +x, +y, +z sees of a solid cube of n voxels: the three faces turned towards it.
+std::vector<VoxelKey> cube_front(int n) {
+  std::vector<VoxelKey> keys;
+  for (int x = 0; x < n; ++x)
+    for (int y = 0; y < n; ++y)
+      for (int z = 0; z < n; ++z)
+        if (x == n - 1 || y == n - 1 || z == n - 1) keys.push_back(key(x, y, z));
+  return keys;
+}
+
 // Brute force: the largest distance from a hull's sample points to the nearest voxel cube.
 bool hull_contains_cubes(const geometry::ConvexPolytope& hull, std::span<const VoxelKey> voxels) {
   for (const VoxelKey& v : voxels) {
@@ -61,7 +77,7 @@ TEST(ConcaveSplit, AConvexBoxAndAStraightBarAreNotConcave) {
   ConcaveSplit split(InnerDeletion::kFast, HullMethod::kExact);
   for (const auto& keys : {box_shape(20, 10, 5), box_shape(40, 2, 2)}) {
     const geometry::ConvexPolytope hull = voxel_hull(keys, kRes);
-    EXPECT_FALSE(split.concave(hull, keys, kRes, 0.05));
+    EXPECT_FALSE(split.concave(hull, keys, keys, kRes, gap(0.05)));
   }
 }
 
@@ -70,10 +86,28 @@ TEST(ConcaveSplit, AVIsConcaveAtGapsBelowItsOpeningAndNotAbove) {
   const std::vector<VoxelKey> keys = v_shape(40);
   const geometry::ConvexPolytope hull = voxel_hull(keys, kRes);
   ConcaveSplit split(InnerDeletion::kFast, HullMethod::kExact);
-  EXPECT_TRUE(split.concave(hull, keys, kRes, 0.12));
-  EXPECT_TRUE(split.concave(hull, keys, kRes, 0.25));
-  EXPECT_FALSE(split.concave(hull, keys, kRes, 0.40));
-  EXPECT_FALSE(split.concave(hull, keys, kRes, std::numeric_limits<double>::infinity()));
+  EXPECT_TRUE(split.concave(hull, keys, keys, kRes, gap(0.12)));
+  EXPECT_TRUE(split.concave(hull, keys, keys, kRes, gap(0.25)));
+  EXPECT_FALSE(split.concave(hull, keys, keys, kRes, gap(0.40)));
+  EXPECT_FALSE(split.concave(hull, keys, keys, kRes, gap(std::numeric_limits<double>::infinity())));
+}
+
+TEST(ConcaveSplit, TheUnseenBackOfASolidObjectIsNoConcavity) {
+  // A 40 cm cube seen from one corner: the hull of its three front faces closes over the hidden inside, 20 cm and
+  // more from every seen voxel. Judged without a viewpoint that is a gap; seen from the sensor it lies behind the
+  // faces, so it is not.
+  const std::vector<VoxelKey> keys = cube_front(20);
+  const geometry::ConvexPolytope hull = voxel_hull(keys, kRes);
+  ConcaveSplit split(InnerDeletion::kFast, HullMethod::kExact);
+  SplitOptions seen = gap(0.12);
+  EXPECT_TRUE(split.concave(hull, keys, keys, kRes, seen));
+  seen.viewpoint_W = Eigen::Vector3d(2.0, 2.5, 3.0);
+  EXPECT_FALSE(split.concave(hull, keys, keys, kRes, seen));
+  // The V seen from above: the space between its legs is seen free, so it stays concave.
+  const std::vector<VoxelKey> v = v_shape(40);
+  SplitOptions above = gap(0.12);
+  above.viewpoint_W = Eigen::Vector3d(0.3, 0.3, 2.0);
+  EXPECT_TRUE(split.concave(voxel_hull(v, kRes), v, v, kRes, above));
 }
 
 TEST(ConcaveSplit, TheVsPartsCoverEveryVoxelOnceHugThemAndLeaveTheOpeningFree) {
@@ -93,7 +127,7 @@ TEST(ConcaveSplit, TheVsPartsCoverEveryVoxelOnceHugThemAndLeaveTheOpeningFree) {
     const std::span<const VoxelKey> members(keys.data() + part.first_voxel, static_cast<std::size_t>(part.voxel_count));
     EXPECT_TRUE(hull_contains_cubes(part.hull_W, members));
     EXPECT_FALSE(part.hull_fallback);
-    EXPECT_FALSE(split.concave(part.hull_W, members, kRes, options.max_gap_m));
+    EXPECT_FALSE(split.concave(part.hull_W, members, keys, kRes, options));
   }
   EXPECT_EQ(next, static_cast<int>(keys.size()));
   // The whole hull covers points between the legs; no part's hull does.

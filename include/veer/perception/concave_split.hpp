@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -22,6 +23,10 @@ struct SplitOptions {
   double max_gap_m{std::numeric_limits<double>::infinity()};
   int max_parts{16};       ///< at most this many parts per cluster (>= 1); beyond it the last ranges stay whole
   int min_part_voxels{8};  ///< a range of fewer than twice this many voxels is not split further
+  /// World frame, metres: the sensor's position. A far hull point counts only where the sensor sees it as free
+  /// space: no voxel of the cluster lies between them. A single view shows the front of a solid object, whose hull
+  /// closes over the unseen (occupied) back: that is not a concavity. None: every far hull point counts.
+  std::optional<Eigen::Vector3d> viewpoint_W{};
 };
 
 /// One part of a split cluster: a range of the cluster's (reordered) voxels and its hull.
@@ -44,10 +49,11 @@ class ConcaveSplit {
  public:
   ConcaveSplit(InnerDeletion deletion, HullMethod hull_method);
 
-  /// Whether a point of `hull` lies farther than `max_gap_m` from every voxel cube of `voxels` (a grid of
-  /// `resolution_m` metres). False for an infinite gap or empty voxels.
+  /// Whether a point of `hull` lies farther than options.max_gap_m from every voxel cube of `voxels` (a grid of
+  /// `resolution_m` metres) and, with a viewpoint, is seen free from it past the voxels of `occluders` (the whole
+  /// cluster `voxels` belong to). False for an infinite gap or empty voxels.
   [[nodiscard]] bool concave(const geometry::ConvexPolytope& hull, std::span<const VoxelKey> voxels,
-                             double resolution_m, double max_gap_m);
+                             std::span<const VoxelKey> occluders, double resolution_m, const SplitOptions& options);
 
   /// Splits the cluster `voxels` (unique keys, a grid of `resolution_m` metres; reordered in place so that each
   /// part is a contiguous range), found concave(), into `parts` (replaced): the cluster is cut at once, its pieces
@@ -63,6 +69,12 @@ class ConcaveSplit {
   // Cuts range `r` at its principal plane and appends its halves' connected components to `pending_`; false when
   // the cut leaves one side empty (nothing to split along).
   bool cut(std::span<VoxelKey> voxels, Range r, double resolution_m);
+  // concave() with the occluders of the last set_occluders().
+  bool judge(const geometry::ConvexPolytope& hull, std::span<const VoxelKey> voxels, double resolution_m,
+             const SplitOptions& options);
+  void set_occluders(std::span<const VoxelKey> occluders, double resolution_m);
+  // Whether a voxel of the occluders lies on the segment from p to the viewpoint.
+  [[nodiscard]] bool occluded(const Eigen::Vector3d& p, const Eigen::Vector3d& viewpoint, double resolution_m) const;
   // The part of range `r` with its hull (its box when QuickHull fails).
   ClusterPart make_part(std::span<const VoxelKey> voxels, Range r, double resolution_m);
 
@@ -75,6 +87,8 @@ class ConcaveSplit {
   std::vector<Range> pending_;
   std::vector<std::pair<std::uint64_t, int>> cells_;  // (coarse cell, voxel index), sorted: the gap search
   std::vector<Eigen::Vector3d> samples_;
+  std::vector<std::uint64_t> occluders_;  // packed keys of the cluster, sorted
+  Eigen::AlignedBox3d occluder_box_;      // their cubes' bounding box
 };
 
 }  // namespace veer::perception

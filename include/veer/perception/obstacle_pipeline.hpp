@@ -102,6 +102,8 @@ class ObstaclePipeline {
   FrameStatus finish_prepare(ObstacleSet& out);
   // The voxels of `cluster` in out.voxels.
   static std::span<VoxelKey> cluster_voxels(const ClusterSummary& cluster, ObstacleSet& out);
+  // The splitter's settings for this frame (its viewpoint: the sensor's position).
+  [[nodiscard]] SplitOptions split_options() const;
   // Whether `cluster` is large enough to be split into convex parts at all.
   [[nodiscard]] bool splittable(const ClusterSummary& cluster) const;
   // Splits the concave `cluster` and adds its parts to out.obstacles.
@@ -119,6 +121,7 @@ class ObstaclePipeline {
   ClusterDeletion deletion_;
   ConcaveSplit split_;
   std::vector<ClusterPart> parts_;
+  Eigen::Vector3d viewpoint_W_{Eigen::Vector3d::Zero()};  // the sensor of the current frame
   // Per-frame workspace.
   std::vector<Eigen::Vector3f> points_W_;
   std::vector<VoxelKey> point_keys_;
