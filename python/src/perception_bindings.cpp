@@ -14,7 +14,6 @@
 #include "veer/io/point_cloud_file.hpp"
 #include "veer/perception/camera_model.hpp"
 #include "veer/perception/obstacle_pipeline.hpp"
-#include "veer/sim/depth_camera_sim.hpp"
 
 namespace veer::python {
 
@@ -35,40 +34,55 @@ std::string dims(const py::array& a) {
   return s + (a.ndim() == 1 ? ",)" : ")");
 }
 
-// A depth frame from a DepthImage or an (H, W) numpy array, as the view the pipeline reads: a DepthImage and a
-// C-contiguous uint16 array (values of `metres_per_unit`, 0 = no return) in place, without a copy (the caller's
-// `depth` keeps them alive for the call); float32 metres (NaN or Inf = no return) converted into `buffer` by the
-// simulator's rule (sim::to_millimetres), the pipeline working in integer depth units.
-DepthImageView depth_frame(const py::handle& depth, double metres_per_unit, DepthImage& buffer,
-                           const std::string& what) {
+// A depth frame from a DepthImage or an (H, W) numpy array, as the view the pipeline reads, in place and without a
+// copy (the caller's `depth` keeps the pixels alive for the call): uint16 values of `metres_per_unit` (0 = no
+// return) or float32 metres (NaN, Inf or <= 0 = no return), which the pipeline rounds to `metres_per_unit` as it
+// reads them. Each row must be contiguous and aligned; rows may be apart (a slice of a wider array).
+DepthImageView depth_frame(const py::handle& depth, double metres_per_unit, const std::string& what) {
   if (py::isinstance<DepthImage>(depth)) return depth.cast<const DepthImage&>();
   if (!py::isinstance<py::array>(depth)) throw InputError(what + ": need a numpy array or a veer.DepthImage");
   const auto array = py::reinterpret_borrow<py::array>(depth);
   if (array.ndim() != 2) throw InputError(what + ": shape " + dims(array) + ", need (height, width)");
+  const bool is_uint16 = array.dtype().equal(py::dtype::of<std::uint16_t>());
+  if (!is_uint16 && !array.dtype().equal(py::dtype::of<float>())) {
+    throw InputError(what + ": dtype " + array.dtype().attr("name").cast<std::string>() +
+                     ", need uint16 (depth units) or float32 (metres)");
+  }
+  if (!std::isfinite(metres_per_unit) || !(metres_per_unit > 0.0)) {
+    throw InputError(what + ": metres_per_unit " + std::to_string(metres_per_unit) + ", need a finite value > 0");
+  }
   const int height = static_cast<int>(array.shape(0));
   const int width = static_cast<int>(array.shape(1));
-  if (array.dtype().equal(py::dtype::of<std::uint16_t>())) {
-    if (!std::isfinite(metres_per_unit) || !(metres_per_unit > 0.0)) {
-      throw InputError(what + ": metres_per_unit " + std::to_string(metres_per_unit) + ", need a finite value > 0");
-    }
-    const auto flags = py::detail::array_proxy(array.ptr())->flags;
-    if ((flags & py::detail::npy_api::NPY_ARRAY_C_CONTIGUOUS_) == 0 ||
-        (flags & py::detail::npy_api::NPY_ARRAY_ALIGNED_) == 0) {
-      throw InputError(what +
-                       ": a uint16 frame is read in place and must be C-contiguous and aligned "
-                       "(numpy.ascontiguousarray makes a copy that is)");
-    }
-    const auto* pixels = static_cast<const std::uint16_t*>(array.data());
-    return {width, height, {pixels, static_cast<std::size_t>(array.size())}, metres_per_unit};
+  const auto item = static_cast<py::ssize_t>(is_uint16 ? sizeof(std::uint16_t) : sizeof(float));
+  const auto flags = py::detail::array_proxy(array.ptr())->flags;
+  // A row's values side by side, rows in order and at whole values apart (a single row or column: any stride).
+  const bool rows_contiguous = width <= 1 || array.strides(1) == item;
+  const bool rows_ordered = height <= 1 || (array.strides(0) >= width * item && array.strides(0) % item == 0);
+  const std::string frame = what + ": a " + array.dtype().attr("name").cast<std::string>() + " frame is read in place";
+  if (!rows_contiguous || !rows_ordered) {
+    throw InputError(frame + ": its rows must be C-contiguous and in order (byte strides (k * " + std::to_string(item) +
+                     " with k >= width, " + std::to_string(item) + "), this array has (" +
+                     std::to_string(array.strides(0)) + ", " + std::to_string(array.strides(1)) +
+                     ")); numpy.ascontiguousarray makes a copy that is");
   }
-  if (array.dtype().equal(py::dtype::of<float>())) {
-    const auto metres = py::array_t<float, py::array::c_style>::ensure(array);
-    sim::to_millimetres(std::span<const float>(metres.data(), static_cast<std::size_t>(metres.size())), width, height,
-                        buffer);
-    return buffer;
+  if ((flags & py::detail::npy_api::NPY_ARRAY_ALIGNED_) == 0) {
+    throw InputError(frame + " and must be aligned to its dtype; numpy.ascontiguousarray makes a copy that is");
   }
-  throw InputError(what + ": dtype " + array.dtype().attr("name").cast<std::string>() +
-                   ", need uint16 (depth units) or float32 (metres)");
+  const std::size_t stride =
+      height <= 1 ? static_cast<std::size_t>(width) : static_cast<std::size_t>(array.strides(0) / item);
+  const std::size_t count =
+      height > 0 && width > 0 ? (static_cast<std::size_t>(height) - 1) * stride + static_cast<std::size_t>(width) : 0;
+  if (is_uint16) {
+    return {width, height, {static_cast<const std::uint16_t*>(array.data()), count}, metres_per_unit, stride};
+  }
+  return DepthImageView::of_metres(width, height, {static_cast<const float*>(array.data()), count}, stride,
+                                   metres_per_unit);
+}
+
+// Where a view's pixels are, for last_frame_address.
+std::uintptr_t address_of(const DepthImageView& image) {
+  return image.is_metres() ? reinterpret_cast<std::uintptr_t>(image.metres.data())
+                           : reinterpret_cast<std::uintptr_t>(image.pixels.data());
 }
 
 void require_camera_size(DepthImageView image, const CameraModel& camera, const std::string& what) {
@@ -150,11 +164,10 @@ py::dict counts_of(const perception::FrameCounts& c) {
   return d;
 }
 
-// The pipeline with the depth buffer a float32 frame is converted into (reused frame after frame).
+// The pipeline with the address of the pixels it read last (tests show there by that a frame is read in place).
 struct PipelineHandle {
   explicit PipelineHandle(const PipelineParams& params) : pipeline(params) {}
   ObstaclePipeline pipeline;
-  DepthImage buffer;
   std::uintptr_t last_pixels{0};  // where the last depth frame's pixels were read
 };
 
@@ -247,7 +260,7 @@ void bind_perception(py::module_& m) {
                throw InputError("DepthImage: pixels: need a (height, width) uint16 numpy array");
              }
              const auto contiguous = py::array_t<std::uint16_t, py::array::c_style>::ensure(pixels);
-             const DepthImageView view = depth_frame(contiguous, metres_per_unit, image, "DepthImage: pixels");
+             const DepthImageView view = depth_frame(contiguous, metres_per_unit, "DepthImage: pixels");
              image.width = view.width;
              image.height = view.height;
              image.metres_per_unit = view.metres_per_unit;
@@ -351,18 +364,18 @@ void bind_perception(py::module_& m) {
           "learn_static",
           [](PipelineHandle& p, const py::handle& depth, const CameraModel& camera, const py::handle& pose,
              double metres_per_unit) {
-            const DepthImageView image = depth_frame(depth, metres_per_unit, p.buffer, "learn_static: depth");
+            const DepthImageView image = depth_frame(depth, metres_per_unit, "learn_static: depth");
             require_camera_size(image, camera, "learn_static: depth");
             const Eigen::Isometry3d X_WC = pose_from(pose, "learn_static: camera_pose");
             py::gil_scoped_release release;
             p.pipeline.learn_static(image, camera, X_WC);
           },
           py::arg("depth"), py::arg("camera"), py::arg("camera_pose"), py::arg("metres_per_unit") = 0.001,
-          "Learns the static scene from a depth frame of the empty cell (as process()).")
+          "Learns the static scene from a depth frame of the empty cell (uint16 or float32, read as by process()).")
       .def_property_readonly(
           "last_frame_address", [](const PipelineHandle& p) { return p.last_pixels; },
-          "Address of the pixels the last process() read: the numpy array's own data for a uint16 frame (no copy), "
-          "the pipeline's conversion buffer for a float32 one; 0 before the first frame.")
+          "Address of the pixels the last process() read: the numpy array's own data for a uint16 or float32 frame "
+          "(read in place, no copy), a DepthImage's storage; 0 before the first frame.")
       .def_property_readonly(
           "static_voxel_count", [](const PipelineHandle& p) { return p.pipeline.static_voxel_count(); },
           "Learned background voxels.")
@@ -370,9 +383,9 @@ void bind_perception(py::module_& m) {
           "process",
           [](PipelineHandle& p, const py::handle& depth, const CameraModel& camera, const py::handle& pose,
              const py::handle& robot, double timestamp, double metres_per_unit) {
-            const DepthImageView image = depth_frame(depth, metres_per_unit, p.buffer, "process: depth");
+            const DepthImageView image = depth_frame(depth, metres_per_unit, "process: depth");
             require_camera_size(image, camera, "process: depth");
-            p.last_pixels = reinterpret_cast<std::uintptr_t>(image.pixels.data());
+            p.last_pixels = address_of(image);
             const Eigen::Isometry3d X_WC = pose_from(pose, "process: camera_pose");
             const auto robot_W = shapes_of(robot, "process: robot");
             auto out = std::make_unique<ObstacleSet>();
@@ -385,10 +398,12 @@ void bind_perception(py::module_& m) {
           py::arg("depth"), py::arg("camera"), py::arg("camera_pose"), py::arg("robot") = py::list(),
           py::arg("timestamp") = 0.0, py::arg("metres_per_unit") = 0.001,
           "Obstacles of one depth frame: `depth` is a veer.DepthImage or an (height, width) numpy array, uint16 "
-          "in units of metres_per_unit (0 = no return; read in place, without a copy: it must be C-contiguous and "
-          "must not change during the call) or float32 metres (NaN = no return; rounded to millimetres into a "
-          "reused buffer). `robot`: the arm's link shapes (world) whose points are removed. "
-          "Raises ValueError for a wrong dtype or an image that does not match the camera; otherwise the "
+          "in units of metres_per_unit (0 = no return) or float32 metres (NaN, Inf or <= 0 = no return; each "
+          "depth rounded to metres_per_unit as it is read, so the obstacles are those of the uint16 frame of the "
+          "rounded values). Either array is read in place, without a copy: its rows must be C-contiguous and "
+          "aligned (rows may be apart, as in a slice of a wider array), and it must not change during the call. "
+          "`robot`: the arm's link shapes (world) whose points are removed. Raises ValueError for a wrong dtype, "
+          "shape or memory layout, a bad metres_per_unit or an image that does not match the camera; otherwise the "
           "outcome is the set's status. Releases the GIL.")
       .def(
           "process_cloud",

@@ -29,7 +29,7 @@ void KnownPixelTable::build(DepthImageView image, const CameraModel& camera, con
   camera_ = camera;
   X_WC_ = X_WC.matrix();
   metres_per_unit_ = scale;
-  pixels_.assign(image.pixels.size(), KnownPixel{1, 0, 0, 0});
+  pixels_.assign(static_cast<std::size_t>(image.width) * image.height, KnownPixel{1, 0, 0, 0});
   // Depth values in range, with the frames' own test.
   const detail::DepthUnitRange range = detail::depth_unit_range(scale, camera);
   min_depth_units_ = range.first;
@@ -66,7 +66,7 @@ void KnownPixelTable::build(DepthImageView image, const CameraModel& camera, con
         VoxelKey key;
         return voxel_key(p_W, inverse_resolution, key) && background.contains_voxel(key);
       };
-      const int d0 = image.pixels[i];
+      const int d0 = image.at(u, v);
       if (!is_static(d0)) continue;
       int s_lo = d0;
       int s_hi = d0;

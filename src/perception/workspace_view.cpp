@@ -6,10 +6,10 @@
 namespace veer::perception {
 
 bool WorkspaceView::matches(DepthImageView image, const CameraModel& c, const Eigen::Isometry3d& X_WC) const {
-  return !entry_.empty() && entry_.size() == image.pixels.size() && image.metres_per_unit == metres_per_unit_ &&
-         c.width == camera_.width && c.height == camera_.height && c.fx == camera_.fx && c.fy == camera_.fy &&
-         c.cx == camera_.cx && c.cy == camera_.cy && c.min_depth == camera_.min_depth &&
-         c.max_depth == camera_.max_depth && X_WC.matrix() == X_WC_;
+  return !entry_.empty() && entry_.size() == static_cast<std::size_t>(image.width) * image.height &&
+         image.metres_per_unit == metres_per_unit_ && c.width == camera_.width && c.height == camera_.height &&
+         c.fx == camera_.fx && c.fy == camera_.fy && c.cx == camera_.cx && c.cy == camera_.cy &&
+         c.min_depth == camera_.min_depth && c.max_depth == camera_.max_depth && X_WC.matrix() == X_WC_;
 }
 
 void WorkspaceView::build(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC) {
@@ -49,12 +49,16 @@ void WorkspaceView::build(DepthImageView image, const CameraModel& camera, const
 }
 
 void WorkspaceView::learn_empty(DepthImageView empty) {
-  for (std::size_t i = 0; i < entry_.size() && i < empty.pixels.size(); ++i) {
-    const int d = empty.pixels[i];
-    if (entry_[i] != 0 && (d < entry_[i] || d > max_depth_units_)) {
-      entry_[i] = 0;
-      seen_span_[i] = 0xffff;
-      --monitored_;
+  if (entry_.size() != static_cast<std::size_t>(empty.width) * empty.height) return;
+  std::size_t i = 0;
+  for (int v = 0; v < empty.height; ++v) {
+    for (int u = 0; u < empty.width; ++u, ++i) {
+      const int d = empty.at(u, v);
+      if (entry_[i] != 0 && (d < entry_[i] || d > max_depth_units_)) {
+        entry_[i] = 0;
+        seen_span_[i] = 0xffff;
+        --monitored_;
+      }
     }
   }
 }
@@ -62,16 +66,22 @@ void WorkspaceView::learn_empty(DepthImageView empty) {
 Blindness WorkspaceView::measure(DepthImageView image) const {
   Blindness b;
   b.workspace_pixels = monitored_;
-  const std::uint16_t* pixel = image.pixels.data();
-  const std::uint16_t* entry = entry_.data();
-  const std::uint16_t* span = seen_span_.data();
+  const std::size_t width = static_cast<std::size_t>(image.width);
+  const DepthUnits units = image.units();
   // Seen: entry <= depth <= max depth, one unsigned comparison (a missing return, 0, and returns below the
   // camera's range are below every entry, which is in range); a pixel not monitored has entry 0 and span 0xffff,
-  // so every depth is seen there. Branch-free, so that the compiler vectorises it.
+  // so every depth is seen there. Branch-free, so that the compiler vectorises it (16-bit rows).
   long unseen = 0;
-  for (std::size_t i = 0; i < entry_.size(); ++i) {
-    unseen += static_cast<std::uint16_t>(pixel[i] - entry[i]) > span[i] ? 1 : 0;
-  }
+  image.with_rows([&](auto row_of) {
+    for (int v = 0; v < image.height; ++v) {
+      const auto* pixel = row_of(v);
+      const std::uint16_t* entry = entry_.data() + static_cast<std::size_t>(v) * width;
+      const std::uint16_t* span = seen_span_.data() + static_cast<std::size_t>(v) * width;
+      for (std::size_t u = 0; u < width; ++u) {
+        unseen += static_cast<std::uint16_t>(units(pixel[u]) - entry[u]) > span[u] ? 1 : 0;
+      }
+    }
+  });
   b.unseen_pixels = unseen;
   return b;
 }

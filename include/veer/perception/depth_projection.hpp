@@ -21,8 +21,8 @@ namespace veer::perception {
 }
 
 /// True when `image` can be projected with `camera` from pose X_WC: its size is the camera's (and
-/// positive), it holds width x height pixels, its depth scale is positive and finite, the pose is
-/// finite.
+/// positive), it holds its pixels (DepthImageView::complete), its depth scale is positive and finite, the pose
+/// is finite.
 [[nodiscard]] bool projectable(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC);
 
 /// Set-up code's form of projectable(): throws veer::InputError naming `where` when `camera` is
@@ -36,8 +36,9 @@ class DepthProjection {
  public:
   /// Calls visit(p_W) (Eigen::Vector3f, world frame) for every pixel of `image` (projectable()
   /// with `camera` and X_WC) with a depth in the camera's range, and counts into `counts`: points_in, invalid
-  /// (depth 0), out_of_range, valid. With `known` built for this camera, pose and scale (see
-  /// KnownPixelTable::matches), pixels it settles are counted there (static_removed, cropped,
+  /// (depth value 0: a 16-bit 0, a float NaN, Inf or <= 0; see DepthUnits), out_of_range, valid. 16-bit and
+  /// float pixels of the same depth values give the same points and counts. With `known` built for this camera, pose
+  /// and scale (see KnownPixelTable::matches), pixels it settles are counted there (static_removed, cropped,
   /// out_of_range) and not visited; the others are visited exactly as without the table.
   template <typename Visit>
   void for_each_point(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
@@ -86,46 +87,50 @@ void DepthProjection::for_each_point(DepthImageView image, const CameraModel& ca
   // At the pose the table was built for, most pixels are settled by their depth value alone,
   // without any arithmetic: out of range, cropped, or known background.
   const bool use_known = known != nullptr && known->matches(image, camera, X_WC);
-  const std::uint16_t* pixel = image.pixels.data();
   const KnownPixel* known_pixel = use_known ? known->pixels().data() : nullptr;
   const int dmin = use_known ? known->min_depth_units() : 1;
   const int dmax = use_known ? known->max_depth_units() : 0;
-  std::size_t i = 0;
+  const DepthUnits units = image.units();
   counts.points_in += static_cast<long>(image.width) * image.height;
-  for (int v = 0; v < image.height; ++v) {
-    const Eigen::Vector3d row = R.col(1) * ((v - camera.cy) / camera.fy) + R.col(2);
-    for (int u = 0; u < image.width; ++u, ++pixel, ++i) {
-      const int d = *pixel;
-      if (d == 0) {
-        ++counts.invalid;
-        continue;
-      }
-      if (use_known) {
-        // The static run lies inside the crop interval, which lies in range: the most common
-        // verdict first, one unsigned comparison per interval (an empty crop interval {1, 0} has
-        // span 0, so no depth is inside).
-        const KnownPixel& k = known_pixel[i];
-        if (static_cast<unsigned>(d - k.static_first) <= k.static_length) {
-          ++counts.static_removed;
+  // One loop for 16-bit and float pixels (a float is rounded to its depth value as it is read).
+  image.with_rows([&](auto row_of) {
+    std::size_t i = 0;
+    for (int v = 0; v < image.height; ++v) {
+      const Eigen::Vector3d row = R.col(1) * ((v - camera.cy) / camera.fy) + R.col(2);
+      const auto* pixel = row_of(v);
+      for (int u = 0; u < image.width; ++u, ++i) {
+        const int d = units(pixel[u]);
+        if (d == 0) {
+          ++counts.invalid;
           continue;
         }
-        if (static_cast<unsigned>(d - k.inside_first) >= static_cast<unsigned>(k.inside_last - k.inside_first + 1)) {
-          if (d < dmin || d > dmax) {
-            ++counts.out_of_range;
-          } else {
-            ++counts.cropped;
+        if (use_known) {
+          // The static run lies inside the crop interval, which lies in range: the most common
+          // verdict first, one unsigned comparison per interval (an empty crop interval {1, 0} has
+          // span 0, so no depth is inside).
+          const KnownPixel& k = known_pixel[i];
+          if (static_cast<unsigned>(d - k.static_first) <= k.static_length) {
+            ++counts.static_removed;
+            continue;
           }
+          if (static_cast<unsigned>(d - k.inside_first) >= static_cast<unsigned>(k.inside_last - k.inside_first + 1)) {
+            if (d < dmin || d > dmax) {
+              ++counts.out_of_range;
+            } else {
+              ++counts.cropped;
+            }
+            continue;
+          }
+        }
+        const double z = d * scale;
+        if (z < camera.min_depth || z > camera.max_depth) {
+          ++counts.out_of_range;
           continue;
         }
+        visit(depth_point(row, R.col(0), t, column_rays_[u], z));
       }
-      const double z = d * scale;
-      if (z < camera.min_depth || z > camera.max_depth) {
-        ++counts.out_of_range;
-        continue;
-      }
-      visit(depth_point(row, R.col(0), t, column_rays_[u], z));
     }
-  }
+  });
   counts.valid = counts.points_in - counts.invalid - counts.out_of_range;
 }
 
