@@ -10,6 +10,7 @@ veer_add_test(perception_test
     camera_model_test.cpp
     cluster_deletion_test.cpp
     convex_hull_test.cpp
+    depth_image_view_test.cpp
     depth_projection_test.cpp
     inner_voxel_deletion_test.cpp
     known_pixel_table_test.cpp
