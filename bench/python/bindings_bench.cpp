@@ -1,6 +1,7 @@
 // The cost of calling veer from Python: veer.distance against geometry::distance on the same placed shapes (one
-// query per call, cold cache), and veer.distance_many against the same loop in C++ (warm-started along a sweep of
-// poses). The Python side runs in this process's embedded interpreter, timed around a Python loop of calls.
+// query per call, cold cache), veer.distance_many against the same loop in C++ (warm-started along a sweep of
+// poses), and ObstaclePipeline.process() on a real depth frame as uint16 millimetres and as float32 metres, from
+// Python and from C++. The Python side runs in this process's embedded interpreter, timed around its calls.
 #include <benchmark/benchmark.h>
 #include <pybind11/embed.h>
 #include <pybind11/numpy.h>
@@ -12,6 +13,7 @@
 
 #include "veer/geometry/distance.hpp"
 #include "veer/perception/convex_hull.hpp"
+#include "veer/perception/obstacle_pipeline.hpp"
 
 namespace py = pybind11;
 
@@ -75,6 +77,8 @@ py::dict& python() {
     py::dict d;
     py::module_::import("sys").attr("path").attr("insert")(0, VEER_PYTHON_MODULE_DIR);
     py::exec(R"(
+import os
+import pathlib
 import time
 import numpy as np
 import veer
@@ -94,6 +98,11 @@ def time_calls(a, b, n):
     start = time.perf_counter()
     for _ in range(n):
         distance(a, b)
+    return time.perf_counter() - start
+
+def time_process(pipeline, depth, camera):
+    start = time.perf_counter()
+    pipeline.process(depth, camera, veer.Pose())
     return time.perf_counter() - start
 
 def time_many(a, b, poses_b):
@@ -166,6 +175,88 @@ void BM_PythonMany(benchmark::State& state, const Pair& pair, const char* sweep,
   for (auto _ : state) state.SetIterationTime(time_many(a, b, poses).cast<double>() / kSweepPoses);
 }
 
+// The depth frame of python_depth_process: a real Kinect (v1) frame of people walking past (its z per pixel, from
+// ../shared/data), the static scene learnt from the frame 0.5 s before it; as float32 metres (NaN = no return) and
+// as the uint16 millimetres the pipeline rounds them to. Set up in Python (veer.read_pcd); C++ reads the same arrays.
+py::dict& depth_frames() {
+  static py::dict& ns = []() -> py::dict& {
+    py::dict& d = python();
+    d["shared_data_dir"] = VEER_SHARED_DATA_DIR;
+    py::exec(R"(
+clouds = pathlib.Path(os.environ.get("VEER_SHARED_DATA") or shared_data_dir) / "clouds"
+def metres_of(name):
+    return np.ascontiguousarray(veer.read_pcd(clouds / name).points[:, 2].reshape(480, 640))
+def millimetres_of(z):
+    valid = np.isfinite(z) & (z > 0)
+    return np.where(valid, np.clip(np.floor(1000.0 * np.where(valid, z, 0).astype(np.float64) + 0.5), 1, 65535),
+                    0).astype(np.uint16)
+kinect = veer.CameraModel()
+kinect.width, kinect.height, kinect.fx, kinect.fy, kinect.cx, kinect.cy = 640, 480, 525.0, 525.0, 319.5, 239.5
+kinect.min_depth, kinect.max_depth = 0.5, 8.0
+empty_mm = millimetres_of(metres_of("frame_20121214T142255.814212.pcd"))
+frame_m = metres_of("frame_20121214T142256.332395.pcd")
+frame_mm = millimetres_of(frame_m)
+frame_params = veer.PipelineParams()
+frame_params.crop_min, frame_params.crop_max = [-3.0, -3.0, 0.5], [3.0, 3.0, 4.0]
+frame_params.resolution_m = 0.05
+frame_params.static_dilation_voxels = 0
+def frame_pipeline():
+    pipeline = veer.ObstaclePipeline(frame_params)
+    pipeline.learn_static(empty_mm, kinect, veer.Pose())
+    return pipeline
+)",
+             d);
+    return d;
+  }();
+  return ns;
+}
+
+perception::ObstaclePipeline cpp_frame_pipeline(const perception::CameraModel& camera) {
+  py::dict& ns = depth_frames();
+  perception::PipelineParams params;
+  params.crop_W = Eigen::AlignedBox3d(Eigen::Vector3d(-3.0, -3.0, 0.5), Eigen::Vector3d(3.0, 3.0, 4.0));
+  params.resolution_m = 0.05;
+  params.static_dilation_voxels = 0;
+  perception::ObstaclePipeline pipeline(params);
+  const auto empty = ns["empty_mm"].cast<py::array_t<std::uint16_t, py::array::c_style>>();
+  pipeline.learn_static(perception::DepthImageView(640, 480, {empty.data(), static_cast<std::size_t>(empty.size())}),
+                        camera, Eigen::Isometry3d::Identity());
+  return pipeline;
+}
+
+// process() of the frame in C++: `metres` picks the float32 view, otherwise the uint16 one (both read in place).
+void BM_CppProcess(benchmark::State& state, bool metres) {
+  py::dict& ns = depth_frames();
+  const perception::CameraModel camera{640, 480, 525.0, 525.0, 319.5, 239.5, 0.5, 8.0};
+  perception::ObstaclePipeline pipeline = cpp_frame_pipeline(camera);
+  const auto frame_m = ns["frame_m"].cast<py::array_t<float, py::array::c_style>>();
+  const auto frame_mm = ns["frame_mm"].cast<py::array_t<std::uint16_t, py::array::c_style>>();
+  const perception::DepthImageView view =
+      metres
+          ? perception::DepthImageView::of_metres(640, 480, {frame_m.data(), static_cast<std::size_t>(frame_m.size())})
+          : perception::DepthImageView(640, 480, {frame_mm.data(), static_cast<std::size_t>(frame_mm.size())});
+  perception::ObstacleSet out;
+  for (auto _ : state) {
+    if (pipeline.process(view, camera, Eigen::Isometry3d::Identity(), {}, 0.0, out) != perception::FrameStatus::kOk) {
+      state.SkipWithError("the frame was not processed");
+      break;
+    }
+  }
+  state.counters["obstacles"] = static_cast<double>(out.obstacles.size());
+}
+
+// process() of the frame from Python: `frame` names the array (frame_mm or frame_m), one timed call per iteration.
+void BM_PythonProcess(benchmark::State& state, const char* frame) {
+  py::dict& ns = depth_frames();
+  const py::object pipeline = ns["frame_pipeline"]();
+  const py::object depth = ns[frame];
+  const py::object camera = ns["kinect"];
+  const py::object time_process = ns["time_process"];
+  for (auto _ : state) state.SetIterationTime(time_process(pipeline, depth, camera).cast<double>());
+  state.counters["obstacles"] =
+      static_cast<double>(py::len(pipeline.attr("process")(depth, camera, ns["veer"].attr("Pose")())));
+}
+
 // Registered per pair: table "python_distance" (one call) and "python_distance_many" (per pair of a sweep),
 // columns cpp then python. Manual time reports one call or one pair while an iteration runs a thousand of them,
 // so the iteration counts are fixed (Google Benchmark would otherwise scale them up a thousandfold).
@@ -194,6 +285,15 @@ const int kRegistered = [] {
         ->UseManualTime()
         ->Iterations(kIterations);
   }
+  // Table "python_depth_process": rows cpp and python, columns uint16 then float32 (the same frame).
+  benchmark::RegisterBenchmark("python_depth_process/cpp/uint16", BM_CppProcess, false)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("python_depth_process/cpp/float32", BM_CppProcess, true)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("python_depth_process/python/uint16", BM_PythonProcess, "frame_mm")
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("python_depth_process/python/float32", BM_PythonProcess, "frame_m")
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
   return 0;
 }();
 

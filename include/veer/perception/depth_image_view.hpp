@@ -1,8 +1,10 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 
 namespace veer::perception {
@@ -16,9 +18,13 @@ struct DepthUnits {
 
   [[nodiscard]] int operator()(std::uint16_t units) const { return units; }
   [[nodiscard]] int operator()(float metres) const {
-    if (!(metres > 0.0f) || !std::isfinite(metres)) return 0;  // NaN compares false
-    const double units = std::round(units_per_metre * static_cast<double>(metres));
-    return units < 1.0 ? 1 : units > 65535.0 ? 65535 : static_cast<int>(units);
+    // Selects, no branches, so that loops over pixels vectorise. Truncating units + 0.5 rounds half away from
+    // zero exactly below 65535.5 (the sum is exact there, or rounds within its binade), without std::round.
+    const double units = units_per_metre * static_cast<double>(metres);
+    const bool valid = units > 0.0 && metres != std::numeric_limits<float>::infinity();  // NaN compares false
+    const double capped = valid ? std::min(units + 0.5, 65535.0) : 0.0;
+    const int rounded = static_cast<int>(capped);
+    return valid ? std::max(rounded, 1) : 0;
   }
 };
 
