@@ -224,8 +224,9 @@ perception::ObstaclePipeline cpp_frame_pipeline(const perception::CameraModel& c
   return pipeline;
 }
 
-// process() of the frame in C++: `metres` picks the float32 view, otherwise the uint16 one (both read in place).
-void BM_CppProcess(benchmark::State& state, bool metres) {
+// process() of the frame in C++: `metres` picks the float32 view, otherwise the uint16 one (both read in place);
+// `converted`: the float32 frame rounded into a reused uint16 buffer first (the copy the in-place read saves).
+void BM_CppProcess(benchmark::State& state, bool metres, bool converted) {
   py::dict& ns = depth_frames();
   const perception::CameraModel camera{640, 480, 525.0, 525.0, 319.5, 239.5, 0.5, 8.0};
   perception::ObstaclePipeline pipeline = cpp_frame_pipeline(camera);
@@ -236,8 +237,15 @@ void BM_CppProcess(benchmark::State& state, bool metres) {
           ? perception::DepthImageView::of_metres(640, 480, {frame_m.data(), static_cast<std::size_t>(frame_m.size())})
           : perception::DepthImageView(640, 480, {frame_mm.data(), static_cast<std::size_t>(frame_mm.size())});
   perception::ObstacleSet out;
+  std::vector<std::uint16_t> buffer(static_cast<std::size_t>(frame_m.size()));
+  const perception::DepthImageView buffer_view(640, 480, buffer);
+  const perception::DepthUnits units = view.units();
   for (auto _ : state) {
-    if (pipeline.process(view, camera, Eigen::Isometry3d::Identity(), {}, 0.0, out) != perception::FrameStatus::kOk) {
+    if (converted) {
+      for (std::size_t i = 0; i < buffer.size(); ++i) buffer[i] = static_cast<std::uint16_t>(units(frame_m.data()[i]));
+    }
+    if (pipeline.process(converted ? buffer_view : view, camera, Eigen::Isometry3d::Identity(), {}, 0.0, out) !=
+        perception::FrameStatus::kOk) {
       state.SkipWithError("the frame was not processed");
       break;
     }
@@ -286,8 +294,12 @@ const int kRegistered = [] {
         ->Iterations(kIterations);
   }
   // Table "python_depth_process": rows cpp and python, columns uint16 then float32 (the same frame).
-  benchmark::RegisterBenchmark("python_depth_process/cpp/uint16", BM_CppProcess, false)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("python_depth_process/cpp/float32", BM_CppProcess, true)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("python_depth_process/cpp/uint16", BM_CppProcess, false, false)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("python_depth_process/cpp/float32", BM_CppProcess, true, false)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("python_depth_process/cpp/float32_copied", BM_CppProcess, true, true)
+      ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("python_depth_process/python/uint16", BM_PythonProcess, "frame_mm")
       ->UseManualTime()
       ->Unit(benchmark::kMillisecond);

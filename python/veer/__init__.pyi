@@ -211,6 +211,9 @@ class ObstacleSet:
     def timings(self) -> dict[str, float]: ...
     def __len__(self) -> int: ...
 
+# A depth frame, read in place (no copy): uint16 values of metres_per_unit (0 = no return) or float32 metres (NaN,
+# Inf or <= 0 = no return; rounded to metres_per_unit as read). Rows C-contiguous and aligned; they may be apart
+# (a slice of a wider array). Anything else raises ValueError.
 DepthLike = DepthImage | npt.NDArray[np.uint16] | npt.NDArray[np.float32]
 
 class ObstaclePipeline:
@@ -223,7 +226,7 @@ class ObstaclePipeline:
     @property
     def static_voxel_count(self) -> int: ...
     @property
-    def last_frame_address(self) -> int: ...
+    def last_frame_address(self) -> int: ...  # the pixels the last process() read: the array's own data
     def process(self, depth: DepthLike, camera: CameraModel, camera_pose: PoseLike,
                 robot: Sequence[PlacedShape] = ..., timestamp: float = 0.0,
                 metres_per_unit: float = 0.001) -> ObstacleSet: ...

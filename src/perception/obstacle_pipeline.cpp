@@ -126,13 +126,21 @@ FrameStatus ObstaclePipeline::prepare(DepthImageView image, const CameraModel& c
   if (!projectable(image, camera, X_WC)) return out.status = FrameStatus::kBadInput;
   if (!accept_timestamp(timestamp_s)) return out.status = FrameStatus::kRejectedTimestamp;
   if (!workspace_.matches(image, camera, X_WC)) workspace_.build(image, camera, X_WC);  // a new pose or camera
-  const Blindness blindness = workspace_.measure(image);
+  self_.assign(robot_W, params_.self_padding_m);
+  const auto keep = [&](const Eigen::Vector3f& p_W) { filter(p_W, out.counts); };
+  Blindness blindness;
+  if (image.is_metres()) {
+    // A float pixel is rounded once, in the projection's loop, which also counts the unseen pixels.
+    blindness.workspace_pixels = workspace_.monitored();
+    projection_.for_each_point(image, camera, X_WC, &known_pixels_, out.counts, keep,
+                               [&](std::size_t i, int d) { blindness.unseen_pixels += workspace_.unseen(i, d); });
+  } else {
+    blindness = workspace_.measure(image);  // vectorised over the 16-bit values
+    projection_.for_each_point(image, camera, X_WC, &known_pixels_, out.counts, keep);
+  }
   out.counts.workspace_pixels = blindness.workspace_pixels;
   out.counts.unseen_pixels = blindness.unseen_pixels;
   out.blind_fraction = blindness.fraction();
-  self_.assign(robot_W, params_.self_padding_m);
-  projection_.for_each_point(image, camera, X_WC, &known_pixels_, out.counts,
-                             [&](const Eigen::Vector3f& p_W) { filter(p_W, out.counts); });
   return finish_prepare(out);
 }
 

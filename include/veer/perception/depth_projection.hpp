@@ -42,7 +42,14 @@ class DepthProjection {
   /// out_of_range) and not visited; the others are visited exactly as without the table.
   template <typename Visit>
   void for_each_point(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
-                      const KnownPixelTable* known, FrameCounts& counts, Visit&& visit);
+                      const KnownPixelTable* known, FrameCounts& counts, Visit&& visit) {
+    for_each_point(image, camera, X_WC, known, counts, visit, [](std::size_t, int) {});
+  }
+  /// As above, also calling each_depth(i, d) with every pixel's index (row by row) and depth value, before its
+  /// verdict: for a float frame, what else needs the depth values gets them without a second conversion.
+  template <typename Visit, typename EachDepth>
+  void for_each_point(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
+                      const KnownPixelTable* known, FrameCounts& counts, Visit&& visit, EachDepth&& each_depth);
 
  private:
   std::vector<double> column_rays_;
@@ -73,9 +80,10 @@ void for_each_cloud_point(const PointCloud& cloud, const Eigen::Isometry3d& X_WS
   counts.valid = counts.points_in - counts.invalid - counts.out_of_range;
 }
 
-template <typename Visit>
+template <typename Visit, typename EachDepth>
 void DepthProjection::for_each_point(DepthImageView image, const CameraModel& camera, const Eigen::Isometry3d& X_WC,
-                                     const KnownPixelTable* known, FrameCounts& counts, Visit&& visit) {
+                                     const KnownPixelTable* known, FrameCounts& counts, Visit&& visit,
+                                     EachDepth&& each_depth) {
   // p_W = R (z a_u, z b_v, z) + t = z (R.col(1) b_v + R.col(2) + R.col(0) a_u) + t: per row the
   // first two terms are constant, per pixel one multiply-add gives the world ray. a_u comes from a
   // per-column table (the same values as dividing per pixel, without the division).
@@ -100,6 +108,7 @@ void DepthProjection::for_each_point(DepthImageView image, const CameraModel& ca
       const auto* pixel = row_of(v);
       for (int u = 0; u < image.width; ++u, ++i) {
         const int d = units(pixel[u]);
+        each_depth(i, d);
         if (d == 0) {
           ++counts.invalid;
           continue;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -42,6 +43,12 @@ class WorkspaceView {
 
   /// The blind part of `image` (matches() must hold).
   [[nodiscard]] Blindness measure(DepthImageView image) const;
+  /// measure() one pixel at a time: whether pixel i (row by row) with depth value d is unseen, and the number of
+  /// monitored pixels (for a caller that reads the depth values anyway).
+  [[nodiscard]] bool unseen(std::size_t i, int d) const {
+    return static_cast<std::uint16_t>(d - entry_[i]) > seen_span_[i];
+  }
+  [[nodiscard]] long monitored() const { return monitored_; }
 
   /// Per pixel (row by row) the depth value where its ray enters the workspace; 0: not monitored.
   [[nodiscard]] const std::vector<std::uint16_t>& entry_units() const { return entry_; }
