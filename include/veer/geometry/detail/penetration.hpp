@@ -7,6 +7,7 @@
 #include <cmath>
 #include <utility>
 
+#include "veer/geometry/detail/epa_polytope.hpp"
 #include "veer/geometry/detail/minkowski_difference.hpp"
 #include "veer/geometry/detail/simplex.hpp"
 
@@ -35,61 +36,10 @@ struct PenetrationResult {
   int iterations{0};                                 ///< support calls made
 };
 
-// No default values: the expansion's workspace holds hundreds of faces, written before they are read.
-struct EpaFace {
-  std::array<int, 3> v;  // counter-clockwise seen from outside
-  Eigen::Vector3d n;     // unit, outwards
-  double dist;           // signed distance of the face's plane from the origin
-};
-
-// A directed edge of the horizon (vertex indices), left uninitialised like the faces.
-struct EpaEdge {
-  int from;
-  int to;
-};
-
-// The expanding polytope's faces, with their distances also kept apart: the search for the closest
-// face, once per expansion, reads one contiguous array.
-template <int kCapacity>
-struct EpaFaces {
-  std::array<EpaFace, kCapacity> face;
-  std::array<double, kCapacity> dist;
-
-  void add(int i, const EpaFace& f) {
-    face[i] = f;
-    dist[i] = f.dist;
-  }
-  void move(int from, int to) {
-    face[to] = face[from];
-    dist[to] = dist[from];
-  }
-  [[nodiscard]] int closest(int count) const {
-    int best = 0;
-    for (int k = 1; k < count; ++k) {
-      if (dist[k] < dist[best]) best = k;
-    }
-    return best;
-  }
-};
-
-// Face through w[i], w[j], w[k] in that order; false when the three points are (nearly) collinear.
-inline bool make_face(const SupportPoint* w, int i, int j, int k, EpaFace& f) {
-  const Eigen::Vector3d e1 = w[j].w - w[i].w;
-  const Eigen::Vector3d e2 = w[k].w - w[i].w;
-  const Eigen::Vector3d n = e1.cross(e2);
-  const double len = n.norm();
-  // Relative test: the sine of the angle between the edges below ~1e-12 means no usable plane.
-  if (!(len > 1e-12 * e1.norm() * e2.norm())) return false;
-  f.v = {i, j, k};
-  f.n = n / len;
-  f.dist = f.n.dot(w[i].w);
-  return true;
-}
-
 // Witnesses from the barycentric coordinates of the origin's projection on the closest face's
 // plane, not clamped to the triangle: coplanar neighbours share that plane, and the closest one
 // found need not be the triangle that contains the projection.
-inline void face_witness(const SupportPoint* w, const EpaFace& f, PenetrationResult& r) {
+inline void face_witness(const EpaVertex* w, const EpaFace& f, PenetrationResult& r) {
   const Eigen::Vector3d p = f.dist * f.n;
   const Eigen::Vector3d& w0 = w[f.v[0]].w;
   const Eigen::Vector3d& w1 = w[f.v[1]].w;
@@ -102,7 +52,7 @@ inline void face_witness(const SupportPoint* w, const EpaFace& f, PenetrationRes
   r.p_B.setZero();
   for (int k = 0; k < 3; ++k) {
     const double l = k < 2 ? lambda[k] : l2;
-    const SupportPoint& q = w[f.v[k]];
+    const EpaVertex& q = w[f.v[k]];
     r.p_A += l * q.a;
     r.p_B += l * (q.a - q.w);
   }
@@ -188,31 +138,15 @@ template <SupportMap A, SupportMap B>
   }
 
   // Workspace (about 30 kB): left uninitialised, as every entry is written before it is read.
-  std::array<SupportPoint, kPenetrationMaxVertices> w;
-  EpaFaces<kPenetrationMaxFaces> faces;
-  std::array<EpaEdge, 3 * kPenetrationMaxFaces> edges;
-  for (int k = 0; k < 4; ++k) w[k] = simplex[k];
-  int nw = 4;
-  int nf = 0;
-  const Eigen::Vector3d inside = 0.25 * (w[0].w + w[1].w + w[2].w + w[3].w);
-  static constexpr int kTetra[4][3] = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
-  for (const auto& t : kTetra) {
-    EpaFace f;
-    if (!make_face(w.data(), t[0], t[1], t[2], f)) return flat(Eigen::Vector3d::UnitZ());
-    if (f.n.dot(inside - w[t[0]].w) > 0.0) {  // orient outwards
-      std::swap(f.v[1], f.v[2]);
-      f.n = -f.n;
-      f.dist = -f.dist;
-    }
-    faces.add(nf++, f);
-  }
+  EpaPolytope<kPenetrationMaxVertices> polytope;
+  if (!polytope.start(simplex)) return flat(Eigen::Vector3d::UnitZ());
 
   double upper = INFINITY;
   EpaFace face;
   // Each pass adds one vertex or stops, so the loop ends within the vertex capacity.
   for (int pass = 4; pass <= kPenetrationMaxVertices; ++pass) {
-    int closest = faces.closest(nf);
-    face = faces.face[closest];
+    const int closest = polytope.closest();
+    face = polytope.face(closest);
     const SupportPoint p = md.support(face.n, hint_a, hint_b);
     ++r.iterations;
     const double reach = face.n.dot(p.w);
@@ -227,55 +161,10 @@ template <SupportMap A, SupportMap B>
       r.outcome = Outcome::kConverged;
       break;
     }
-    // Capacity: keep the bounds proven so far.
-    if (nw == kPenetrationMaxVertices) break;
-    // Remove the faces that see the new point (each replaced by the last face: the few removed
-    // faces are moved, not the many kept), keeping their boundary (the horizon) as an edge loop:
-    // an edge shared by two removed faces appears in both orientations and cancels.
-    int ne = 0;
-    for (int k = 0; k < nf;) {
-      const EpaFace& f = faces.face[k];
-      if (k != closest && f.n.dot(p.w) - f.dist <= 0.0) {
-        ++k;
-        continue;
-      }
-      for (int m = 0; m < 3; ++m) {
-        const int from = f.v[m];
-        const int to = f.v[(m + 1) % 3];
-        int found = -1;
-        for (int q = 0; q < ne; ++q) {
-          if (edges[q].from == to && edges[q].to == from) {
-            found = q;
-            break;
-          }
-        }
-        if (found >= 0) {
-          edges[found] = edges[--ne];
-        } else {
-          edges[ne++] = {from, to};
-        }
-      }
-      if (k == closest) closest = -1;  // removed: no other face is exempt from the test
-      --nf;
-      if (nf == closest) closest = k;  // the closest face (removed too) moves into the freed slot
-      faces.move(nf, k);
-    }
-    if (nf + ne > kPenetrationMaxFaces) break;
-    w[nw] = p;
-    bool degenerate = false;
-    for (int q = 0; q < ne; ++q) {
-      EpaFace f;
-      if (!make_face(w.data(), edges[q].from, edges[q].to, nw, f)) {
-        degenerate = true;
-        break;
-      }
-      faces.add(nf++, f);
-    }
-    ++nw;
-    // A new point on the line of a horizon edge leaves no usable face: stop with the bounds so far.
-    if (degenerate) break;
+    // Capacity, a degenerate face or a broken rim: keep the bounds proven so far.
+    if (!polytope.expand(closest, p)) break;
   }
-  face_witness(w.data(), face, r);
+  face_witness(polytope.vertices(), face, r);
   return r;
 }
 
