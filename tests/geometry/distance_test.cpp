@@ -366,6 +366,79 @@ TEST(Distance, SphereInsideACylinderLeavesSideways) {
   }
 }
 
+// A square pyramid (apex at its origin, base 0.1 m along +x, half-width 0.03 m): placed with its
+// apex a depth `delta` inside a convex shape's face and pointing into it, it leaves by `delta`
+// straight back (its other points recede faster than the apex).
+ConvexPolytope spike() {
+  std::vector<Vector3d> v = {Vector3d::Zero()};
+  for (double y : {-0.03, 0.03}) {
+    for (double z : {-0.03, 0.03}) v.emplace_back(0.1, y, z);
+  }
+  return perception::convex_hull(v);
+}
+
+TEST(Distance, HullVertexInsideACylinderSideLeavesSidewaysBeforeGjkIterates) {
+  // The apex inside the lateral surface: the depth is the apex's distance to that surface (closed
+  // form). A vertex of the hull inside the cylinder proves the overlap at once, so most of these
+  // queries end in the lateral exit with no GJK iteration.
+  constexpr unsigned kSeed = 31;
+  std::mt19937 rng(kSeed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Cylinder arm{0.06, 0.35};
+  const ConvexPolytope hull = spike();
+  int early = 0;
+  for (int k = 0; k < 40; ++k) {
+    const Isometry3d X_WC = test::random_pose(rng, 0.3);
+    const double delta = 1e-3 + 0.019 * u(rng);
+    const double phi = 2.0 * std::numbers::pi * u(rng);
+    const Vector3d radial(std::cos(phi), std::sin(phi), 0.0);
+    // Spike frame in the cylinder's: apex at radius r - delta, +x (towards the base) outwards,
+    // rolled at random about that axis.
+    Isometry3d X_CS = Isometry3d::Identity();
+    X_CS.linear() = (Eigen::AngleAxisd(phi, Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(2.0 * std::numbers::pi * u(rng), Vector3d::UnitX()))
+                        .toRotationMatrix();
+    X_CS.translation() = (arm.radius - delta) * radial + Vector3d(0.0, 0.0, 0.2 * u(rng) - 0.1);
+    const DistanceResult r = query(arm, X_WC, hull, X_WC * X_CS);
+    EXPECT_EQ(r.status, DistanceStatus::kPenetrating) << "seed " << kSeed << " case " << k;
+    EXPECT_NEAR(r.distance, -delta, 1e-9) << "seed " << kSeed << " case " << k;
+    EXPECT_LE(r.upper_bound - r.lower_bound, 1e-9) << "seed " << kSeed << " case " << k;
+    EXPECT_NEAR(r.normal_W.dot(X_WC.linear() * radial), 1.0, 1e-9) << "seed " << kSeed << " case " << k;
+    expect_consistent(r);
+    early += r.iterations == 0 ? 1 : 0;
+  }
+  EXPECT_GE(early, 20) << "seed " << kSeed;
+}
+
+TEST(Distance, HullVertexInsideACylinderEndLeavesThroughTheEndDisc) {
+  // The apex inside an end disc, near the axis: the depth is its distance to the disc (closed form).
+  // The vertex inside proves the overlap before GJK iterates, the lateral exit does not apply, and
+  // GJK and EPA take over.
+  constexpr unsigned kSeed = 32;
+  std::mt19937 rng(kSeed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Cylinder arm{0.06, 0.35};
+  const ConvexPolytope hull = spike();
+  for (int k = 0; k < 30; ++k) {
+    const Isometry3d X_WC = test::random_pose(rng, 0.3);
+    const double delta = 1e-3 + 0.019 * u(rng);
+    const double side = k % 2 == 0 ? 1.0 : -1.0;  // which end
+    // Apex within 0.02 m of the axis (so leaving sideways takes at least 0.04 m), +x along ±z.
+    Isometry3d X_CS = Isometry3d::Identity();
+    X_CS.linear() = (Eigen::AngleAxisd(-side * 0.5 * std::numbers::pi, Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(2.0 * std::numbers::pi * u(rng), Vector3d::UnitX()))
+                        .toRotationMatrix();
+    X_CS.translation() = Vector3d(0.04 * u(rng) - 0.02, 0.04 * u(rng) - 0.02, side * (0.5 * arm.length - delta));
+    const DistanceResult r = query(arm, X_WC, hull, X_WC * X_CS);
+    EXPECT_EQ(r.status, DistanceStatus::kPenetrating) << "seed " << kSeed << " case " << k;
+    EXPECT_NEAR(r.distance, -delta, 1e-9) << "seed " << kSeed << " case " << k;
+    EXPECT_LE(r.upper_bound - r.lower_bound, 1e-9) << "seed " << kSeed << " case " << k;
+    EXPECT_NEAR(r.normal_W.dot(X_WC.linear() * Vector3d(0.0, 0.0, side)), 1.0, 1e-9)
+        << "seed " << kSeed << " case " << k;
+    expect_consistent(r);
+  }
+}
+
 TEST(Distance, CylinderHullPenetrationMatchesDirectionSearch) {
   // Penetrating a cylinder and a hull of random points on the forearm ellipsoid: the depth against
   // a search over the directions where the touching features put it (test::cylinder_polytope_depth),

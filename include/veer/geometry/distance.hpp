@@ -26,6 +26,44 @@ namespace detail {
 // Conservative result for non-finite input: the pair counts as deeply penetrating.
 inline DistanceResult invalid_input() { return DistanceResult{}; }
 
+// The result of overlapping cores from their penetration depth (A's frame), grown by the margins.
+inline DistanceResult penetrating_result(const PenetrationResult& pen, double margin_a, double margin_b, double abs_tol,
+                                         const Eigen::Isometry3d& X_WA, int iterations) {
+  DistanceResult r;
+  r.iterations = iterations;
+  r.penetration_iterations = pen.iterations;
+  // The grown shapes overlap by the core depth plus both margins along the same normal.
+  const Eigen::Vector3d p_A = pen.p_A + margin_a * pen.normal;
+  const Eigen::Vector3d p_B = pen.p_B - margin_b * pen.normal;
+  const double margin = margin_a + margin_b;
+  r.distance = -(pen.depth + margin);
+  r.lower_bound = -(pen.depth_upper + margin);
+  r.upper_bound = r.distance;
+  r.p_WA = X_WA * p_A;
+  r.p_WB = X_WA * p_B;
+  r.normal_W = X_WA.linear() * pen.normal;
+  const bool exact = pen.outcome != PenetrationResult::Outcome::kStopped;
+  if (!exact) {
+    r.status = DistanceStatus::kBounded;
+  } else if (-r.distance <= abs_tol) {
+    r.status = DistanceStatus::kTouching;
+  } else {
+    r.status = DistanceStatus::kPenetrating;
+  }
+  return r;
+}
+
+// Stores the simplex and hints of a query in its cache.
+inline void store(const GjkSimplex& s, int hint_a, int hint_b, DistanceCache& cache) {
+  cache.count = s.n;
+  for (int k = 0; k < s.n; ++k) {
+    cache.a[k] = s.a[k];
+    cache.b[k] = s.b[k];
+  }
+  cache.hint_a = hint_a;
+  cache.hint_b = hint_b;
+}
+
 }  // namespace detail
 
 /// Distance between two support maps placed in the world (X_WA, X_WB: poses of their frames in W)
@@ -48,7 +86,8 @@ template <SupportMap A, SupportMap B>
   detail::SimplexSolution sol;
   detail::CylinderStepMemo cylinder_memo;
   const bool warm = cache.count >= 1 && cache.count <= 4;
-  bool walked = false;  // a cold start's walk or cylinder step moved the simplex (the hint is on its feature)
+  bool walked = false;          // a cold start's walk or cylinder step moved the simplex (the hint is on its feature)
+  bool lateral_failed = false;  // the lateral exit was tried before GJK iterated, and did not apply
   if (warm) {
     // Warm start: the stored support pairs are still points of the shapes, so their differences
     // are points of A ⊖ B at the new poses and the reduced simplex is a valid upper bound.
@@ -71,7 +110,19 @@ template <SupportMap A, SupportMap B>
     sol.count = 1;
     sol.lambda[0] = 1.0;
     sol.v = s.w[0];
+    const bool start_inside = detail::point_of_b_inside_a(a, s);
     walked = detail::walk_first_point(a, b, md, abs_tol, hint_a, hint_b, s, sol, cylinder_memo);
+    // A point of B inside A's core proves that the cores overlap before GJK iterates. Where B then
+    // leaves A sideways, the lateral exit proves the depth at once, and GJK's iterations towards a
+    // tetrahedron around the origin (which only EPA needs) are saved.
+    if (start_inside || detail::point_of_b_inside_a(a, s)) {
+      lateral_failed = true;  // unless it returns at once
+      detail::PenetrationResult pen;
+      if (detail::lateral_exit(a, b, md, abs_tol, hint_a, hint_b, pen)) {
+        detail::store(s, hint_a, hint_b, cache);
+        return detail::penetrating_result(pen, a.margin(), b.margin(), abs_tol, X_WA, 0);
+      }
+    }
   }
 
   enum class End { kConverged, kOverlap, kCutoff, kIterationCap, kStall } end = End::kIterationCap;
@@ -135,47 +186,23 @@ template <SupportMap A, SupportMap B>
   if (!sol.v.allFinite()) return detail::invalid_input();  // non-finite shape data reached the kernel
   if (end == End::kIterationCap && (s.n == 4 || sol.v.norm() <= abs_tol)) end = End::kOverlap;
 
-  cache.count = s.n;
-  for (int k = 0; k < s.n; ++k) {
-    cache.a[k] = s.a[k];
-    cache.b[k] = s.b[k];
-  }
-
-  DistanceResult r;
-  r.iterations = iterations;
-  const Eigen::Matrix3d& R_WA = X_WA.linear();
   if (end == End::kOverlap) {
     std::array<detail::SupportPoint, 4> start;
     for (int k = 0; k < s.n; ++k) start[k] = {s.w[k], s.a[k], s.b[k]};
+    detail::store(s, hint_a, hint_b, cache);
     detail::PenetrationResult pen;
-    if (!detail::lateral_exit(a, b, md, abs_tol, hint_a, hint_b, pen)) {
+    if (lateral_failed || !detail::lateral_exit(a, b, md, abs_tol, hint_a, hint_b, pen)) {
       pen = detail::penetration(md, start, s.n, abs_tol, hint_a, hint_b);
     }
     cache.hint_a = hint_a;
     cache.hint_b = hint_b;
-    r.penetration_iterations = pen.iterations;
-    // The grown shapes overlap by the core depth plus both margins along the same normal.
-    const Eigen::Vector3d p_A = pen.p_A + a.margin() * pen.normal;
-    const Eigen::Vector3d p_B = pen.p_B - b.margin() * pen.normal;
-    r.distance = -(pen.depth + margin);
-    r.lower_bound = -(pen.depth_upper + margin);
-    r.upper_bound = r.distance;
-    r.p_WA = X_WA * p_A;
-    r.p_WB = X_WA * p_B;
-    r.normal_W = R_WA * pen.normal;
-    const bool exact = pen.outcome != detail::PenetrationResult::Outcome::kStopped;
-    if (!exact) {
-      r.status = DistanceStatus::kBounded;
-    } else if (-r.distance <= abs_tol) {
-      r.status = DistanceStatus::kTouching;
-    } else {
-      r.status = DistanceStatus::kPenetrating;
-    }
-    return r;
+    return detail::penetrating_result(pen, a.margin(), b.margin(), abs_tol, X_WA, iterations);
   }
-  cache.hint_a = hint_a;
-  cache.hint_b = hint_b;
+  detail::store(s, hint_a, hint_b, cache);
 
+  DistanceResult r;
+  r.iterations = iterations;
+  const Eigen::Matrix3d& R_WA = X_WA.linear();
   // Separated cores: witnesses from the barycentric weights, grown by the margins along the normal.
   const double v_norm = sol.v.norm();
   const Eigen::Vector3d normal = -sol.v / v_norm;  // from A towards B

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "veer/geometry/detail/gjk_simplex.hpp"
 #include "veer/geometry/detail/minkowski_difference.hpp"
 #include "veer/geometry/detail/penetration.hpp"
 #include "veer/geometry/distance_result.hpp"
@@ -19,6 +20,22 @@ DistanceResult distance(const A& a, const Eigen::Isometry3d& X_WA, const B& b, c
                         const DistanceOptions& options, DistanceCache& cache);
 
 namespace detail {
+
+/// True when A's core is a cylinder and a point of B in the simplex lies strictly inside it: the
+/// cores then overlap (a cheap proof, tried before GJK iterates). False for every other A.
+template <SupportMap A>
+bool point_of_b_inside_a(const A& a, const GjkSimplex& s) {
+  if constexpr (!HasRim<A>) {
+    return false;
+  } else {
+    const Rim rim = a.rim();
+    for (int k = 0; k < s.n; ++k) {
+      const Eigen::Vector3d q = s.a[k] - s.w[k];  // B's point, A's frame
+      if (q.x() * q.x() + q.y() * q.y() < rim.radius * rim.radius && std::abs(q.z()) < rim.half_length) return true;
+    }
+    return false;
+  }
+}
 
 /// Penetration depth of overlapping cores when A's core is a cylinder and B leaves it sideways
 /// (perpendicular to the axis), proven without EPA; false (r untouched) otherwise.
