@@ -6,6 +6,7 @@ veer_add_test(geometry_test
     segment_pair_test.cpp
     cylinder_step_test.cpp
     distance_test.cpp
+    epa_polytope_test.cpp
     point_containment_test.cpp
     shape_bounds_test.cpp
   DEPS veer::geometry veer::perception)

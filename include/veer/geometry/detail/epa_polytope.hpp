@@ -107,6 +107,8 @@ class EpaPolytope {
     }
     return best;
   }
+  /// Face slots in use or freed: face(i) for i below it, in the mesh when its `removed` is 0.
+  [[nodiscard]] int face_slots() const { return slots_; }
   [[nodiscard]] const EpaFace& face(int i) const { return face_[i]; }
   [[nodiscard]] const EpaVertex* vertices() const { return w_.data(); }
 
