@@ -13,4 +13,6 @@ veer_add_layer(avoidance
     evasion.cpp
     motion_forecast.cpp
     global_path.cpp
+    global_replan.cpp
+    escalation.cpp
   PUBLIC_DEPS veer::collision veer::planning veer::perception veer::robot veer::geometry)

@@ -169,13 +169,18 @@ Decision decide(ControllerContext& c, ControllerMemory& m, const ControllerInput
     d.action = Action::kFollow;
     d.reason = Reason::kClear;
     d.speed_factor = 1.0;
-    return keep_separation(rejoin(c, m, in, distance, std::move(d)), separation);
+    return keep_separation(after_retreat(c, m, in, distance, rejoin(c, m, in, distance, std::move(d))), separation);
   }
   d = check_path_ahead(c, m, in, distance, std::move(d));
-  if (d.action == Action::kFollow) return keep_separation(rejoin(c, m, in, distance, std::move(d)), separation);
+  if (d.action == Action::kFollow) {
+    return keep_separation(after_retreat(c, m, in, distance, rejoin(c, m, in, distance, std::move(d))), separation);
+  }
   if (d.action == Action::kScaleSpeed) return keep_separation(std::move(d), separation);
   if (d.action == Action::kStop && (d.reason == Reason::kLocalGoalBlocked || d.reason == Reason::kNoLocalPath)) {
-    return std::move(evade(c, m, in, distance, std::move(d)).decision);
+    // A dead end: step aside if an obstacle is coming, else escalate (escalation.cpp) when it is due.
+    Evasion aside = evade(c, m, in, distance, std::move(d));
+    if (aside.taken) return std::move(aside.decision);
+    return escalate(c, m, in, distance, std::move(aside.decision));
   }
   return d;
 }
@@ -197,7 +202,8 @@ ControllerContext::ControllerContext(robot::RobotModel r, std::span<const geomet
       forecaster(description),
       arc_per_metre(metres_to_arc_length(description->motion_bound())),
       q(robot.chain.dof()),
-      qdot_nominal(robot.chain.dof()) {
+      qdot_nominal(robot.chain.dof()),
+      static_set(static_obstacle_set(static_scene)) {
   if (!clock) throw InputError("avoidance controller: no clock given");
 }
 
@@ -270,6 +276,7 @@ Decision Controller::step(const ControllerInput& input) {
         d.action != Action::kStop) {
       d = detail::stop(std::move(d), Reason::kDeadlineOverrun);
     }
+    detail::settle_escalation(m, d);
     d.faults_caught = m.faults_caught;
     return d;
   } catch (const std::exception&) {

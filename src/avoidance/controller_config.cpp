@@ -57,6 +57,12 @@ void ControllerConfig::validate(const std::string& where) const {
         "must be >= 0");
   check(std::isfinite(intrusion_distance_m) && intrusion_distance_m >= 0.0, where, "intrusion_distance",
         "must be >= 0");
+  const EscalationConfig& e = escalation;
+  check(std::isfinite(e.after_s) && e.after_s >= 0.0, where, "escalation.after", "must be >= 0");
+  check(std::isfinite(e.widen) && e.widen >= 1.0, where, "escalation.widen", "must be >= 1");
+  check(std::isfinite(e.global_budget_s) && e.global_budget_s > 0.0, where, "escalation.global_budget", "must be > 0");
+  check(e.global_iterations > 0, where, "escalation.global_iterations", "must be > 0");
+  check(std::isfinite(e.retreat_rad) && e.retreat_rad > 0.0, where, "escalation.retreat", "must be > 0");
 }
 
 }  // namespace veer::avoidance

@@ -6,9 +6,12 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
+#include "global_replan.hpp"
 #include "veer/avoidance/controller.hpp"
 #include "veer/avoidance/evasion.hpp"
 #include "veer/avoidance/obstacle_checker.hpp"
@@ -81,6 +84,23 @@ struct ControllerContext {
   double arc_per_metre;                          ///< arc length per metre of the arm's fastest point (motion bound)
   Eigen::VectorXd q;                             ///< the step's arm configuration (workspace)
   Eigen::VectorXd qdot_nominal;                  ///< the arm's joint velocity at speed factor 1 (workspace)
+  perception::ObstacleSet static_set;            ///< the static scene as obstacles (what a global re-plan copies)
+};
+
+/// What escalation past a dead end remembers (escalation.cpp).
+struct EscalationMemory {
+  /// Time of the first step of the current stop by an obstacle (NaN: the arm is not stopped by one).
+  double stopped_since_s{std::numeric_limits<double>::quiet_NaN()};
+  int retreats{0};                 ///< retreats since a widened or global re-plan last found a way
+  Eigen::VectorXd retreat_target;  ///< where the last retreat ends
+  Eigen::VectorXd retreat_goal;    ///< the goal a global re-plan takes the arm on to from there (empty: none)
+  /// No new round of stages before this time (after a round in which none found a way).
+  double next_attempt_s{-std::numeric_limits<double>::infinity()};
+  std::uint64_t tried_frame{0};       ///< frame_id() of the last frame a stage was tried on
+  std::uint64_t steps{0};             ///< steps since the controller was made (the take-up clock)
+  std::uint32_t global_plans{0};      ///< global re-plans requested (each gets its own seed)
+  std::unique_ptr<GlobalReplan> job;  ///< the global re-plan under way
+  std::uint64_t job_step{0};          ///< the step it was requested at
 };
 
 /// Everything the controller remembers from one step to the next: with the step's input, it determines the
@@ -102,6 +122,18 @@ struct ControllerMemory {
   bool plan_failed{false};
   std::uint64_t failed_path{0};  ///< id() of the path whose re-plan failed
   std::size_t faults_caught{0};  ///< times the step's last-resort catch fired
+  EscalationMemory escalation;   ///< escalation past a dead end
+};
+
+/// How far a local re-plan may reach (stage 3b): its region around the arm and the local goal, the local goal's
+/// margin, and a factor on the planner's budgets.
+struct ReplanScope {
+  double region_rad{0.0};
+  double goal_margin_m{0.0};
+  double work{1.0};
+  bool widened{false};  ///< an escalation's: retried after a failed re-plan, its failure not remembered
+  static ReplanScope local(const ControllerConfig& config);
+  static ReplanScope widened_by(const ControllerConfig& config);
 };
 
 /// The speed factor speed and separation monitoring allows (1: no limit, 0: stop) and its terms at that factor.
@@ -137,6 +169,25 @@ Decision issue(ControllerMemory& memory, Decision d, std::vector<Eigen::VectorXd
 /// and re-plans to it (path_ahead.cpp).
 Decision check_path_ahead(ControllerContext& c, ControllerMemory& m, const ControllerInput& in, double distance,
                           Decision d);
+/// The clearance (m) the path ahead and a re-plan keep when the arm has `distance`: the path clearance, or what the
+/// arm has now (less a slack) when it is closer.
+double required_clearance(const ControllerContext& c, double distance);
+/// The path check of a path that must keep `required` (with the check's hysteresis) against ControllerMemory::ahead.
+collision::PathCheckOptions path_check_options(const ControllerContext& c, const ControllerMemory& m, double required);
+/// Stage 3: the local goal beyond `collision` on the executed path, then a local path to it within `scope`,
+/// spliced into the path (path_ahead.cpp).
+Decision replan(ControllerContext& c, ControllerMemory& m, const ControllerInput& in,
+                const planning::PathPosition& collision, double required, const ReplanScope& scope, Decision d);
+/// Escalation past a dead end (the stop `d` of a failed re-plan or a blocked local goal): a widened local re-plan,
+/// a global re-plan in a worker, a retreat (escalation.cpp). `d` unchanged when nothing is due.
+Decision escalate(ControllerContext& c, ControllerMemory& m, const ControllerInput& in, double distance, Decision d);
+/// On a path that ends where a retreat does, once the arm has come to rest there: the global re-plan on to the
+/// goal (a hold while it runs; escalation.cpp). `d` unchanged elsewhere.
+Decision after_retreat(ControllerContext& c, ControllerMemory& m, const ControllerInput& in, double distance,
+                       Decision d);
+/// After a step's decision: a decision that moves the arm ends the stop an escalation counts from.
+void settle_escalation(ControllerMemory& m, const Decision& d);
+
 /// On a path this controller made, once the way is free: the shortcut to a later waypoint, if any (rejoin.cpp).
 Decision rejoin(ControllerContext& c, ControllerMemory& m, const ControllerInput& in, double distance, Decision d);
 /// What the step-aside stage made of a decision.
@@ -144,6 +195,11 @@ struct Evasion {
   bool taken{false};  ///< the arm steps aside (or keeps going to its step aside); else `decision` is as given
   Decision decision;  ///< with the time spent looking, either way
 };
+/// `candidate` cut back to where the clearance from `where_they_are` stops growing along the straight motion from
+/// `q` to it: braking anywhere on the way then never closes in (the clearance of a straight joint motion can peak
+/// half way; evasion.cpp).
+Eigen::VectorXd up_to_clearance_peak(const ObstacleQuery& where_they_are, const Eigen::VectorXd& q,
+                                     const Eigen::VectorXd& candidate);
 /// A step aside when stopping would leave the arm where obstacles are coming (evasion.cpp).
 Evasion evade(ControllerContext& c, ControllerMemory& m, const ControllerInput& in, double distance, Decision d);
 

@@ -53,9 +53,8 @@ double kept_clearance(const ControllerContext& c, double distance) {
   return std::min(distance - kKeptTolerance, c.config.safe_distance_m - kClearanceSlack);
 }
 
-// The candidate cut back to where the clearance from the obstacles as they are stops growing along the straight
-// motion to it: braking anywhere on the way then never closes in (the clearance of a straight joint motion can
-// peak half way).
+}  // namespace
+
 Eigen::VectorXd up_to_clearance_peak(const ObstacleQuery& where_they_are, const Eigen::VectorXd& q,
                                      const Eigen::VectorXd& candidate) {
   double previous = where_they_are.dynamic_clearance(q);
@@ -69,8 +68,6 @@ Eigen::VectorXd up_to_clearance_peak(const ObstacleQuery& where_they_are, const 
   }
   return candidate;
 }
-
-}  // namespace
 
 Evasion evade(ControllerContext& c, ControllerMemory& m, const ControllerInput& in, double distance, Decision d) {
   if (!c.config.evade) return {false, std::move(d)};

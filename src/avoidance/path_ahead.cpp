@@ -12,19 +12,44 @@ namespace veer::avoidance::detail {
 namespace {
 
 // The local goal's search settings (from the validated controller settings, so the search cannot throw).
-planning::LocalGoalOptions local_goal_options(const ControllerContext& c) {
+planning::LocalGoalOptions local_goal_options(const ControllerContext& c, const ReplanScope& scope) {
   const ControllerConfig& config = c.config;
   planning::LocalGoalOptions o;
   o.safe_distance_m = c.followable_clearance();
-  o.margin_m = config.local_goal_margin_m;
+  o.margin_m = scope.goal_margin_m;
   o.resolution = config.local_goal_resolution;
   o.max_samples = 4096;
   return o;
 }
 
-// Stage 3: the local goal beyond the predicted collision `hit`, then a local path to it, spliced into the path.
+}  // namespace
+
+ReplanScope ReplanScope::local(const ControllerConfig& config) {
+  return {config.plan_region_rad, config.local_goal_margin_m, 1.0, false};
+}
+
+ReplanScope ReplanScope::widened_by(const ControllerConfig& config) {
+  const double w = config.escalation.widen;
+  return {w * config.plan_region_rad, w * config.local_goal_margin_m, w, true};
+}
+
+double required_clearance(const ControllerContext& c, double distance) {
+  return std::clamp(distance - kClearanceSlack, c.config.stop_distance_m, c.path_clearance());
+}
+
+collision::PathCheckOptions path_check_options(const ControllerContext& c, const ControllerMemory& m, double required) {
+  const ControllerConfig& config = c.config;
+  collision::PathCheckOptions options;
+  options.required_clearance_m =
+      std::max(config.stop_distance_m, required - kCheckHysteresis) + config.obstacle_margin_m;
+  options.use_octree = config.use_octree && m.ahead == m.seen && !m.seen->voxels.empty();
+  options.max_checks = config.max_path_checks;
+  options.record_profile = false;
+  return options;
+}
+
 Decision replan(ControllerContext& c, ControllerMemory& m, const ControllerInput& in,
-                const collision::PathCheckResult& hit, double required, Decision d) {
+                const planning::PathPosition& collision, double required, const ReplanScope& scope, Decision d) {
   const planning::JointPath& path = *in.path;
   const Eigen::VectorXd& q = c.q;
   // Stage 3a: the local goal, the first configuration beyond the collision with the safe distance plus a margin.
@@ -37,14 +62,16 @@ Decision replan(ControllerContext& c, ControllerMemory& m, const ControllerInput
   const planning::SafeStepFunction safe_step = [arc_per_metre](const Eigen::VectorXd&, double metres) {
     return metres * arc_per_metre;
   };
-  VEER_ASSERT(path.contains(hit.collision), "the path check reports positions on its path");
+  VEER_ASSERT(path.contains(collision), "the path check reports positions on its path");
   const planning::LocalGoal goal =
-      planning::find_local_goal(path, hit.collision, clearance, local_goal_options(c), safe_step);
-  d.times.local_goal_s = c.elapsed_since(t_goal);
+      planning::find_local_goal(path, collision, clearance, local_goal_options(c, scope), safe_step);
+  d.times.local_goal_s += c.elapsed_since(t_goal);
   if (goal.status != planning::LocalGoalStatus::kFound && goal.status != planning::LocalGoalStatus::kGoal) {
     return stop(std::move(d), Reason::kLocalGoalBlocked);
   }
-  if (m.plan_failed && m.failed_path == in.path->id()) return stop(std::move(d), Reason::kNoLocalPath);
+  if (!scope.widened && m.plan_failed && m.failed_path == in.path->id()) {
+    return stop(std::move(d), Reason::kNoLocalPath);
+  }
 
   // Stage 3b: a local path from here to the local goal, every edge proven by the DCD, spliced into the path.
   const double t_plan = c.clock();
@@ -57,10 +84,13 @@ Decision replan(ControllerContext& c, ControllerMemory& m, const ControllerInput
   problem.static_clearance_m =
       c.static_requirement(std::min(c.checker.static_clearance(q), c.checker.static_clearance(goal.q)));
   // The region the local path may use: the box of here and the local goal, grown, within the joint limits.
-  problem.region.lower = (q.cwiseMin(goal.q).array() - c.config.plan_region_rad).matrix().cwiseMax(c.limits.lower);
-  problem.region.upper = (q.cwiseMax(goal.q).array() + c.config.plan_region_rad).matrix().cwiseMin(c.limits.upper);
+  problem.region.lower = (q.cwiseMin(goal.q).array() - scope.region_rad).matrix().cwiseMax(c.limits.lower);
+  problem.region.upper = (q.cwiseMax(goal.q).array() + scope.region_rad).matrix().cwiseMin(c.limits.upper);
   const ObstacleQuery local = c.query(m.ahead, problem.clearance_m, problem.static_clearance_m);
-  planning::LocalPlanner planner(problem.region, c.planner);
+  planning::PlannerOptions options = c.planner;
+  options.max_iterations = static_cast<std::size_t>(scope.work * static_cast<double>(options.max_iterations));
+  options.time_budget_s *= scope.work;
+  planning::LocalPlanner planner(problem.region, options);
   const planning::PlanResult plan = planner.plan(q, goal.q, local, local, c.config.seed);
   const bool spliced = plan.status == planning::PlanStatus::kSolved && plan.path;
   if (spliced) {
@@ -73,7 +103,8 @@ Decision replan(ControllerContext& c, ControllerMemory& m, const ControllerInput
     waypoints.front() = q;  // exactly the arm's configuration
     d = issue(m, std::move(d), std::move(waypoints), Reason::kReplanned);
   }
-  d.times.replan_s = c.elapsed_since(t_plan);
+  d.times.replan_s += c.elapsed_since(t_plan);
+  if (scope.widened) return spliced ? d : stop(std::move(d), Reason::kNoLocalPath);
   m.plan_failed = !spliced;
   if (!spliced) {
     m.failed_path = in.path->id();
@@ -81,8 +112,6 @@ Decision replan(ControllerContext& c, ControllerMemory& m, const ControllerInput
   }
   return d;
 }
-
-}  // namespace
 
 Decision check_path_ahead(ControllerContext& c, ControllerMemory& m, const ControllerInput& in, double distance,
                           Decision d) {
@@ -92,13 +121,8 @@ Decision check_path_ahead(ControllerContext& c, ControllerMemory& m, const Contr
   if (!position) return stop(std::move(d), Reason::kInvalidState);
   const planning::PathPosition here = *position;
   // Stage 2: the rest of the path, at the path clearance, or at what the arm has now when it is closer.
-  const double required = std::clamp(distance - kClearanceSlack, config.stop_distance_m, c.path_clearance());
-  collision::PathCheckOptions options;
-  options.required_clearance_m =
-      std::max(config.stop_distance_m, required - kCheckHysteresis) + config.obstacle_margin_m;
-  options.use_octree = config.use_octree && m.ahead == m.seen && !m.seen->voxels.empty();
-  options.max_checks = config.max_path_checks;
-  options.record_profile = false;
+  const double required = required_clearance(c, distance);
+  const collision::PathCheckOptions options = path_check_options(c, m, required);
   const double t_check = c.clock();
   const collision::PathCheckResult& hit = c.paths.check(path.waypoints(), here, *m.ahead, options);
   d.times.path_check_s = c.elapsed_since(t_check);
@@ -128,7 +152,7 @@ Decision check_path_ahead(ControllerContext& c, ControllerMemory& m, const Contr
   }
   const double s_here = path.arc_length(here);
   d.predicted = PredictedCollision{hit.collision, s_here + hit.collision_s, hit.collision_s, hit.link, hit.obstacle};
-  return replan(c, m, in, hit, required, std::move(d));
+  return replan(c, m, in, hit.collision, required, ReplanScope::local(config), std::move(d));
 }
 
 }  // namespace veer::avoidance::detail

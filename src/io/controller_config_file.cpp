@@ -9,6 +9,25 @@
 
 namespace veer::io {
 namespace detail {
+namespace {
+
+// The `escalation` map; out-of-range values reach validate(), which names the bound.
+void read_escalation(const Fields& f, const YAML::Node& n, const std::string& name, avoidance::EscalationConfig& e) {
+  if (!n.IsMap()) f.fail(name, "must be a map of escalation settings");
+  f.only_keys(n, name, {"enabled", "after", "widen", "global_budget", "global_iterations", "retreat"});
+  if (n["enabled"]) e.enabled = f.boolean(n["enabled"], Fields::join(name, "enabled"));
+  if (n["after"]) e.after_s = f.number(n["after"], Fields::join(name, "after"));
+  if (n["widen"]) e.widen = f.number(n["widen"], Fields::join(name, "widen"));
+  if (n["global_budget"]) e.global_budget_s = f.number(n["global_budget"], Fields::join(name, "global_budget"));
+  if (n["global_iterations"]) {
+    e.global_iterations =
+        f.integer(n["global_iterations"], Fields::join(name, "global_iterations"),
+                  std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::max(), "an integer");
+  }
+  if (n["retreat"]) e.retreat_rad = f.number(n["retreat"], Fields::join(name, "retreat"));
+}
+
+}  // namespace
 
 avoidance::ControllerConfig read_controller_config(const Fields& f, const YAML::Node& root,
                                                    const avoidance::ControllerConfig& defaults) {
@@ -74,6 +93,7 @@ avoidance::ControllerConfig read_controller_config(const Fields& f, const YAML::
        }},
       {"evade", [&](const YAML::Node& n, const std::string& name) { c.evade = f.boolean(n, name); }},
       {"use_octree", [&](const YAML::Node& n, const std::string& name) { c.use_octree = f.boolean(n, name); }},
+      {"escalation", [&](const YAML::Node& n, const std::string& name) { read_escalation(f, n, name, c.escalation); }},
   };
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();

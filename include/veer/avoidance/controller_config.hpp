@@ -5,6 +5,25 @@
 
 namespace veer::avoidance {
 
+/// Escalation past a dead end (`escalation: {...}`; docs/avoidance.md): when the local re-plan fails while every
+/// obstacle is still, or the arm has been stopped by an obstacle for `after` seconds, the controller widens the local
+/// region and re-plans, then re-plans globally to the goal (in a worker thread), then retreats to more clearance and
+/// tries again. A goal that is itself blocked stays stopped.
+struct EscalationConfig {
+  bool enabled{true};  ///< `enabled`
+  /// Stopped by an obstacle this long (`after`, s, >= 0) escalates even while obstacles move.
+  double after_s{1.0};
+  /// Factor (`widen`, >= 1) on the local planner's region, the local goal's margin and the re-plan's iterations.
+  double widen{3.0};
+  /// Budget of the global re-plan (`global_budget`, s, > 0): its wall-clock budget in real time; out of real time
+  /// its result is taken up ceil(global_budget / control_period) steps after the request, whenever it finished.
+  double global_budget_s{0.3};
+  /// Planner iterations of the global re-plan (`global_iterations`, > 0): the work that bounds it out of real time.
+  std::int64_t global_iterations{3000};
+  /// Farthest a retreat goes back along the path (`retreat`, rad, > 0); also the largest single-joint retreat.
+  double retreat_rad{0.4};
+};
+
 /// Settings of the avoidance controller, read from one YAML block (io::parse_controller_config). Distances in
 /// metres are clearances between the arm's padded link shapes and the obstacle hulls grown by
 /// obstacle_margin_m. The defaults are documented in docs/avoidance.md and are what `veer simulate` uses.
@@ -89,6 +108,9 @@ struct ControllerConfig {
   double unknown_obstacle_speed_mps{1.6};
   /// C of ISO/TS 15066 (`intrusion_distance`, m, >= 0): how far a body part may reach past its perceived hull.
   double intrusion_distance_m{0.02};
+
+  /// Escalation past a dead end (`escalation`, a map of EscalationConfig's fields).
+  EscalationConfig escalation;
 
   /// Samples a path check may spend (`max_path_checks`, > 0) before it counts as unproven (a collision).
   int max_path_checks{20000};
