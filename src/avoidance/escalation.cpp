@@ -22,7 +22,7 @@ constexpr double kRetreatGain = 0.02;
 // Retreats in a row without a new way found; then the arm holds (and widens and re-plans again).
 constexpr int kMaxRetreats = 3;
 // Random shortcut attempts on a global re-plan.
-constexpr int kGlobalShortcuts = 64;
+constexpr int kGlobalShortcuts = 256;
 
 // Joint speed (rad/s, every joint) below which the arm counts as at rest.
 constexpr double kAtRest = 1e-3;

@@ -76,6 +76,37 @@ TEST(ControllerConfig, FieldsNotGivenKeepTheCallersDefaults) {
   EXPECT_EQ(c.stop_distance_m, 0.1);
 }
 
+TEST(ControllerConfig, ReadsTheEscalationBlock) {
+  const ControllerConfig c = parse_controller_config(
+      "{escalation: {enabled: false, after: 2.5, widen: 4, global_budget: 0.5, global_iterations: 800, retreat: 0.3}}",
+      "x");
+  EXPECT_FALSE(c.escalation.enabled);
+  EXPECT_EQ(c.escalation.after_s, 2.5);
+  EXPECT_EQ(c.escalation.widen, 4.0);
+  EXPECT_EQ(c.escalation.global_budget_s, 0.5);
+  EXPECT_EQ(c.escalation.global_iterations, 800);
+  EXPECT_EQ(c.escalation.retreat_rad, 0.3);
+  // Fields not given keep their defaults.
+  const ControllerConfig d = parse_controller_config("{escalation: {after: 0}}", "x");
+  EXPECT_EQ(d.escalation.after_s, 0.0);
+  EXPECT_TRUE(d.escalation.enabled);
+  EXPECT_EQ(d.escalation.widen, avoidance::EscalationConfig{}.widen);
+}
+
+TEST(ControllerConfig, BadEscalationBlocksNameTheField) {
+  EXPECT_THAT(error_of("{escalation: 1}"), HasSubstr("cell.yaml: controller: escalation: must be a map"));
+  EXPECT_THAT(error_of("{escalation: {aftr: 1}}"), HasSubstr("cell.yaml: controller: escalation.aftr: unknown field"));
+  EXPECT_THAT(error_of("{escalation: {after: -1}}"), HasSubstr("escalation.after: must be >= 0"));
+  EXPECT_THAT(error_of("{escalation: {after: .inf}}"), HasSubstr("escalation.after: must be finite"));
+  EXPECT_THAT(error_of("{escalation: {widen: 0.5}}"), HasSubstr("escalation.widen: must be >= 1"));
+  EXPECT_THAT(error_of("{escalation: {global_budget: 0}}"), HasSubstr("escalation.global_budget: must be > 0"));
+  EXPECT_THAT(error_of("{escalation: {global_iterations: 0}}"), HasSubstr("escalation.global_iterations: must be > 0"));
+  EXPECT_THAT(error_of("{escalation: {global_iterations: 2.5}}"),
+              HasSubstr("escalation.global_iterations: must be an integer"));
+  EXPECT_THAT(error_of("{escalation: {retreat: 0}}"), HasSubstr("escalation.retreat: must be > 0"));
+  EXPECT_THAT(error_of("{escalation: {enabled: perhaps}}"), HasSubstr("escalation.enabled: must be true or false"));
+}
+
 TEST(ControllerConfig, BadBlocksNameTheFileAndTheField) {
   EXPECT_THAT(error_of("{safe_distanse: 0.1}"), HasSubstr("cell.yaml: controller: safe_distanse: unknown field"));
   EXPECT_THAT(error_of("{safe_distance: near}"), HasSubstr("safe_distance: must be a number, got 'near'"));

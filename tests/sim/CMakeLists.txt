@@ -18,7 +18,7 @@ veer_add_test(sim_closed_loop_test
           avoidance_policy_test.cpp empty_cell_test.cpp arm_executor_test.cpp frame_scheduler_test.cpp
           ground_truth_recorder_test.cpp stage_statistics_test.cpp report_header_test.cpp replay_recorder_test.cpp
           joint_plant_test.cpp reproducible_run_test.cpp
-          report_productivity_test.cpp baseline_policies_test.cpp
+          report_productivity_test.cpp baseline_policies_test.cpp escalation_test.cpp
   DEPS veer::io veer::sim)
 # The closed loop's stages are private to the layer (src/sim), tested through their headers.
 target_include_directories(sim_closed_loop_test PRIVATE ${PROJECT_SOURCE_DIR}/src/sim)

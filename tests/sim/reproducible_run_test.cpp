@@ -5,9 +5,12 @@
 
 #include <bit>
 #include <cstdint>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "support/test_data.hpp"
 #include "veer/error.hpp"
 #include "veer/io/scenario_file.hpp"
 #include "veer/sim/avoidance_policy.hpp"
@@ -21,6 +24,13 @@ namespace {
 // keep the test short; at this size the controller still re-plans around the forearm (checked below).
 Scenario demo() {
   return io::parse_scenario(std::string(default_scenario_yaml()), std::string(default_scenario_source()), ".");
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 RunOptions quick() {
@@ -59,9 +69,9 @@ struct RecordedRun {
 };
 
 // One run with its own policy instance, labelled as the registry's "avoid".
-RecordedRun run_recorded(const Scenario& s) {
+RecordedRun run_recorded(const Scenario& s, const RunOptions& options = quick()) {
   RecordingPolicy policy(s);
-  RunResult result = run_closed_loop(s, policy, *find_policy("avoid"), quick());
+  RunResult result = run_closed_loop(s, policy, *find_policy("avoid"), options);
   return {std::move(result), std::move(policy.steps)};
 }
 
@@ -184,6 +194,7 @@ void expect_same_decisions(const std::vector<StepRecord>& a, const std::vector<S
     expect_same(at + "path_checked", x.path_checked, y.path_checked);
     expect_same(at + "replan_attempted", x.replan_attempted, y.replan_attempted);
     expect_same(at + "faults_caught", x.faults_caught, y.faults_caught);
+    expect_same(at + "escalated", x.escalated, y.escalated);
     ASSERT_EQ(x.closest.has_value(), y.closest.has_value()) << at;
     if (x.closest) expect_same(at + "closest.distance", x.closest->distance, y.closest->distance);
     ASSERT_EQ(x.path.has_value(), y.path.has_value()) << at << "path";
@@ -208,6 +219,25 @@ TEST(ReproducibleRun, TheDefaultDemoGivesTheSameReportAndDecisionsTwice) {
   ASSERT_GT(replans_attempted, 0);
   ASSERT_GT(a.result.report.replans, 0);
   ASSERT_FALSE(a.result.frames.empty());
+  expect_same_report(a.result.report, b.result.report);
+  expect_same_frames(a.result.frames, b.result.frames);
+  expect_same_decisions(a.steps, b.steps);
+}
+
+// Escalation's global re-plan runs in a worker thread; out of real time its result is taken up a fixed number of
+// steps after the request, so an escalating run (data/scenarios/resting_box.yaml at half resolution, where the box
+// stops the local re-plan) decides the same twice.
+TEST(ReproducibleRun, AnEscalatingRunGivesTheSameReportAndDecisionsTwice) {
+  RunOptions half = quick();
+  half.camera_width = 256;
+  half.camera_height = 212;
+  // `widen: 1` leaves the way past the box to the global re-plan (tests/sim/escalation_test.cpp).
+  const Scenario s = io::parse_scenario(
+      read_text(test::source_file("data/scenarios/resting_box.yaml")) + "controller: {escalation: {widen: 1}}\n",
+      "resting_box.yaml", test::source_file("data/scenarios"));
+  const RecordedRun a = run_recorded(s, half);
+  const RecordedRun b = run_recorded(s, half);
+  ASSERT_GT(a.result.report.escalations, 0);
   expect_same_report(a.result.report, b.result.report);
   expect_same_frames(a.result.frames, b.result.frames);
   expect_same_decisions(a.steps, b.steps);

@@ -50,10 +50,11 @@ using StepClock = std::function<double()>;
 ///
 /// A deterministic state machine: each step's decision is a function of its input and of the memory earlier steps
 /// left (the frame being measured, the obstacles' tracked velocities, the protective-stop latch, the step aside under
-/// way, the last issued path, a failed re-plan; see src/avoidance/controller_state.hpp). No threads, no I/O, time
-/// comes in with the input; decisions depend on the clock only through the wall-clock limits, the deadline and the
-/// re-plan's budget (ControllerConfig::real_time off makes them depend on the inputs and the seed alone). One robot
-/// description is shared by all its collision queries. Not thread-safe.
+/// way, the last issued path, a failed re-plan, an escalation under way; see src/avoidance/controller_state.hpp). No
+/// I/O, time comes in with the input; the one thread is an escalation's global re-plan, on its own copies, taken up a
+/// fixed number of steps after its request out of real time. Decisions depend on the clock only through the
+/// wall-clock limits, the deadline and the re-plans' budgets (ControllerConfig::real_time off makes them depend on the
+/// inputs and the seed alone). One robot description is shared by all its collision queries. Not thread-safe.
 class Controller {
  public:
   /// Takes the robot (its collision model's padding is the arm's safety margin), the known static scene (what
