@@ -142,9 +142,9 @@ TakeUp take_up(ControllerContext& c, ControllerMemory& m, double distance, Decis
   EscalationMemory& e = m.escalation;
   const bool due = c.config.real_time ? e.job->ready() : e.steps - e.job_step >= take_up_steps(c.config);
   if (!due) return TakeUp::kNotDue;
-  const planning::PlanResult plan = e.job->take();
-  const Eigen::VectorXd start = e.job->request().start;
-  e.job.reset();
+  const std::unique_ptr<GlobalReplan> job = std::move(e.job);  // taken once, even if the worker threw
+  const Eigen::VectorXd start = job->request().start;
+  const planning::PlanResult plan = job->take();
   if ((c.q - start).cwiseAbs().maxCoeff() > kStartTolerance) return TakeUp::kStale;
   if (plan.status != planning::PlanStatus::kSolved || !plan.path) return TakeUp::kNoWay;
   std::vector<Eigen::VectorXd> waypoints = plan.path->waypoints();

@@ -30,7 +30,11 @@ ReplanScope ReplanScope::local(const ControllerConfig& config) {
 
 ReplanScope ReplanScope::widened_by(const ControllerConfig& config) {
   const double w = config.escalation.widen;
-  return {w * config.plan_region_rad, w * config.local_goal_margin_m, w, true};
+  // The farther local goal keeps no more than the check distance: the path check looks for clearance up to there.
+  const double margin =
+      std::min(w * config.local_goal_margin_m,
+               std::max(config.local_goal_margin_m, config.check_distance_m - config.safe_distance_m));
+  return {w * config.plan_region_rad, margin, w, true};
 }
 
 double required_clearance(const ControllerContext& c, double distance) {

@@ -372,6 +372,76 @@ TEST(Controller, ObstacleOnTheGoalStopsAndWaits) {
   EXPECT_EQ(d.reason, Reason::kLocalGoalBlocked);
   ASSERT_TRUE(d.predicted.has_value());
   EXPECT_FALSE(d.replan_attempted) << "no re-plan towards a blocked goal";
+  EXPECT_FALSE(d.escalated) << "a blocked goal is waited for";
+}
+
+// Escalation (docs/avoidance.md): a still cube on the path, a local re-plan too small to pass it (one iteration: the
+// straight motion to the local goal is blocked), deterministic settings (work budgets only).
+ControllerConfig narrow_region_config() {
+  ControllerConfig c = test_config();
+  c.real_time = false;
+  c.plan_max_iterations = 1;
+  return c;
+}
+
+// Dense ground truth: no configuration of `p` touches `cube`.
+void expect_clear_of(const Fixture& f, const planning::JointPath& p, const test::VoxelBox& cube) {
+  const geometry::PlacedShape truth_shape = cube.shape(kResolution);
+  const test::DenseTruth truth = test::dense_truth(f.robot.chain, f.robot.collision, f.bound, p.waypoints(),
+                                                   std::span(&truth_shape, 1), 0.0, 5e-4, /*stop_at_first=*/false);
+  EXPECT_FALSE(truth.collides) << "first contact at s=" << truth.first_s;
+}
+
+TEST(ControllerEscalation, ADeadEndOfTheLocalRePlanIsPassedByAWiderOne) {
+  Fixture f;
+  const test::VoxelBox cube = f.cube_at(0.6, 0.08);
+  const auto set = test::make_obstacles(std::span(&cube, 1), kResolution);
+  ControllerConfig off = narrow_region_config();
+  off.escalation.enabled = false;
+  Controller without(f.robot, {}, off);
+  const Decision stuck = step_at(without, f.path, 0.3, &set);
+  ASSERT_EQ(stuck.reason, Reason::kNoLocalPath) << "the small re-plan must fail";
+  EXPECT_FALSE(stuck.escalated);
+
+  ControllerConfig on = narrow_region_config();
+  on.escalation.widen = 100.0;  // 100 iterations, in a region as large as the joint box
+  Controller with(f.robot, {}, on);
+  const Decision d = step_at(with, f.path, 0.3, &set);
+  EXPECT_TRUE(d.escalated);
+  ASSERT_EQ(d.action, Action::kNewPath) << to_string(d.reason);
+  EXPECT_EQ(d.path->front(), f.path.at(0.3));
+  EXPECT_EQ(d.path->back(), f.path.back());
+  expect_clear_of(f, *d.path, cube);
+}
+
+TEST(ControllerEscalation, TheGlobalRePlanIsTakenUpAFixedNumberOfStepsAfterItsRequest) {
+  Fixture f;
+  const test::VoxelBox cube = f.cube_at(0.6, 0.08);
+  const auto set = test::make_obstacles(std::span(&cube, 1), kResolution);
+  ControllerConfig config = narrow_region_config();
+  config.escalation.widen = 1.0;  // the wider re-plan is the local one again: only the global one passes
+  const auto take_up_step = static_cast<int>(std::ceil(config.escalation.global_budget_s / config.control_period_s));
+  // Two controllers, the same inputs: the same steps, the same path.
+  std::vector<planning::JointPath> paths;
+  for (int run = 0; run < 2; ++run) {
+    Controller c(f.robot, {}, config);
+    Decision d = step_at(c, f.path, 0.3, &set);
+    EXPECT_TRUE(d.escalated) << "the request";
+    EXPECT_EQ(d.action, Action::kStop);
+    int k = 1;
+    for (; k <= take_up_step && d.action == Action::kStop; ++k) {
+      Step st(f.path, 0.3, &set);  // the frame's time: it never goes stale
+      st.input.new_frame = false;  // the same frame: no new round of stages
+      d = c.step(st.input);
+    }
+    ASSERT_EQ(d.action, Action::kNewPath) << to_string(d.reason);
+    EXPECT_EQ(k - 1, take_up_step) << "taken up exactly " << take_up_step << " steps after the request";
+    EXPECT_EQ(d.path->front(), f.path.at(0.3));
+    EXPECT_EQ(d.path->back(), f.path.back());
+    expect_clear_of(f, *d.path, cube);
+    paths.push_back(*d.path);
+  }
+  EXPECT_EQ(paths[0].waypoints(), paths[1].waypoints());
 }
 
 TEST(Controller, NoLocalPathWithinTheBudgetStopsAndRetriesOnTheNextFrame) {
