@@ -444,6 +444,54 @@ TEST(ControllerEscalation, TheGlobalRePlanIsTakenUpAFixedNumberOfStepsAfterItsRe
   EXPECT_EQ(paths[0].waypoints(), paths[1].waypoints());
 }
 
+// When the global re-plan finds no way either, the arm retreats to more clearance by a motion that never comes
+// closer, and at rest there asks for a global re-plan again.
+TEST(ControllerEscalation, WithoutAnyRePlanTheArmRetreatsToMoreClearanceAndTriesAgain) {
+  Fixture f;
+  const test::VoxelBox cube = f.cube_at(0.6, 0.08);
+  const auto set = test::make_obstacles(std::span(&cube, 1), kResolution);
+  ControllerConfig config = narrow_region_config();
+  config.escalation.widen = 1.0;
+  config.escalation.global_iterations = 1;  // the straight motion to the goal is blocked: no global way either
+  const auto take_up_step = static_cast<int>(std::ceil(config.escalation.global_budget_s / config.control_period_s));
+  Controller c(f.robot, {}, config);
+  const double s_arm = 0.3;
+  Decision d = step_at(c, f.path, s_arm, &set);
+  ASSERT_TRUE(d.closest.has_value());
+  const double distance = d.closest->distance;
+  for (int k = 1; k <= take_up_step; ++k) {
+    Step st(f.path, s_arm, &set);
+    st.input.new_frame = false;
+    d = c.step(st.input);
+  }
+  ASSERT_EQ(d.action, Action::kNewPath) << to_string(d.reason);
+  EXPECT_TRUE(d.escalated);
+  const planning::JointPath retreat = *d.path;
+  ASSERT_EQ(retreat.waypoint_count(), 2);
+  EXPECT_EQ(retreat.front(), f.path.at(s_arm));
+  // Dense ground truth along the retreat: never closer to the cube than the arm was (less the DCD's tolerance), and
+  // more clearance at its end.
+  const geometry::PlacedShape truth_shape = cube.shape(kResolution);
+  const test::DenseTruth along = test::dense_truth(f.robot.chain, f.robot.collision, f.bound, retreat.waypoints(),
+                                                   std::span(&truth_shape, 1), 0.0, 5e-4, /*stop_at_first=*/false);
+  const std::vector<VectorXd> at_start = {retreat.front(), retreat.front()};
+  const std::vector<VectorXd> at_end = {retreat.back(), retreat.back()};
+  const double before = test::dense_truth(f.robot.chain, f.robot.collision, f.bound, at_start,
+                                          std::span(&truth_shape, 1), 0.0, 5e-4, false)
+                            .min_clearance;
+  const double after =
+      test::dense_truth(f.robot.chain, f.robot.collision, f.bound, at_end, std::span(&truth_shape, 1), 0.0, 5e-4, false)
+          .min_clearance;
+  EXPECT_FALSE(along.collides);
+  EXPECT_GT(along.min_clearance, before - 0.006) << "the arm had " << distance << " m (perceived)";
+  EXPECT_GT(after, before + 0.01);
+
+  // At rest at the retreat's end: a hold while a global re-plan from there runs.
+  d = step_at(c, retreat, retreat.length(), &set);
+  EXPECT_EQ(d.action, Action::kStop);
+  EXPECT_TRUE(d.escalated) << to_string(d.reason);
+}
+
 TEST(Controller, NoLocalPathWithinTheBudgetStopsAndRetriesOnTheNextFrame) {
   Fixture f;
   const test::VoxelBox cube = f.cube_at(0.6, 0.08);
