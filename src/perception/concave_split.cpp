@@ -48,22 +48,34 @@ void ConcaveSplit::set_occluders(std::span<const VoxelKey> occluders, double res
   }
 }
 
-bool ConcaveSplit::occluded(const Eigen::Vector3d& p, const Eigen::Vector3d& viewpoint, double resolution_m) const {
-  const Eigen::Vector3d towards = viewpoint - p;
+bool ConcaveSplit::occluded(const Eigen::Vector3d& p, const SplitOptions& options, double resolution_m) const {
+  const Eigen::Vector3d towards = *options.viewpoint_W - p;
   const double length = towards.norm();
   if (!(length > 0.0)) return false;
   const Eigen::Vector3d d = towards / length;
-  // Only the stretch inside the occluders' box can meet one (slab test), walked at half a voxel.
-  double t_out = length;
+  // The cluster can hide p only inside its box (slab test); a hiding shape anywhere on the way.
+  double t_box = length;
   for (int i = 0; i < 3; ++i) {
-    if (d[i] > 0.0) t_out = std::min(t_out, (occluder_box_.max()[i] - p[i]) / d[i]);
-    if (d[i] < 0.0) t_out = std::min(t_out, (occluder_box_.min()[i] - p[i]) / d[i]);
+    if (d[i] > 0.0) t_box = std::min(t_box, (occluder_box_.max()[i] - p[i]) / d[i]);
+    if (d[i] < 0.0) t_box = std::min(t_box, (occluder_box_.min()[i] - p[i]) / d[i]);
   }
+  const double t_end = options.hiding != nullptr ? length : t_box;
   const double inverse = 1.0 / resolution_m;
-  for (double t = 0.0; t <= t_out; t += 0.5 * resolution_m) {
+  auto occupied = [&](VoxelKey k) { return std::binary_search(occluders_.begin(), occluders_.end(), k.packed()); };
+  for (double t = 0.0; t <= t_end; t += 0.5 * resolution_m) {
+    const Eigen::Vector3d x = p + t * d;
+    if (options.hiding != nullptr && options.hiding->contains(x)) return true;
     VoxelKey key;
-    if (!voxel_key((p + t * d).cast<float>(), inverse, key)) continue;
-    if (std::binary_search(occluders_.begin(), occluders_.end(), key.packed())) return true;
+    if (t > t_box || !voxel_key(x.cast<float>(), inverse, key)) continue;
+    if (occupied(key)) return true;
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int step : {-1, 1}) {
+        VoxelKey n = key;
+        std::uint16_t& c = axis == 0 ? n.x : (axis == 1 ? n.y : n.z);
+        c = static_cast<std::uint16_t>(c + step);
+        if (occupied(n)) return true;
+      }
+    }
   }
   return false;
 }
@@ -109,7 +121,7 @@ bool ConcaveSplit::judge(const geometry::ConvexPolytope& hull, std::span<const V
       }
     }
     if (near) continue;
-    if (!options.viewpoint_W || !occluded(p, *options.viewpoint_W, resolution_m)) return true;
+    if (!options.viewpoint_W || !occluded(p, options, resolution_m)) return true;
   }
   return false;
 }

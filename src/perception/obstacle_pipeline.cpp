@@ -197,6 +197,7 @@ SplitOptions ObstaclePipeline::split_options() const {
   options.max_parts = params_.max_hull_parts;
   options.min_part_voxels = params_.min_hull_part_voxels;
   options.viewpoint_W = viewpoint_W_;
+  options.hiding = &self_;  // the robot's links hide what lies behind them
   return options;
 }
 

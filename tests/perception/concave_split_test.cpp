@@ -110,6 +110,28 @@ TEST(ConcaveSplit, TheUnseenBackOfASolidObjectIsNoConcavity) {
   EXPECT_TRUE(split.concave(voxel_hull(v, kRes), v, v, kRes, above));
 }
 
+TEST(ConcaveSplit, AHoleWhereTheArmHidesTheFrontIsNoWindowButAHoleWithNothingBeforeItIs) {
+  // The cube's front with a 20 cm hole in its +x face: through the hole the sensor would see the cube's inside as
+  // free. When a shape (the arm, whose points were removed) stands before the hole, the inside is hidden.
+  std::vector<VoxelKey> keys;
+  for (const VoxelKey& k : cube_front(20)) {
+    const int y = k.y - kO, z = k.z - kO;
+    if (k.x - kO == 19 && y >= 5 && y < 15 && z >= 5 && z < 15) continue;
+    keys.push_back(k);
+  }
+  const geometry::ConvexPolytope hull = voxel_hull(keys, kRes);
+  ConcaveSplit split(InnerDeletion::kFast, HullMethod::kExact);
+  SplitOptions seen = gap(0.12);
+  seen.viewpoint_W = Eigen::Vector3d(3.0, 0.2, 0.2);  // straight in front of the +x face
+  EXPECT_TRUE(split.concave(hull, keys, keys, kRes, seen));
+  ShapeFilter arm;
+  const std::vector<geometry::PlacedShape> before_the_hole = {
+      {geometry::Sphere{0.2}, Eigen::Isometry3d(Eigen::Translation3d(0.7, 0.2, 0.2)), 0.0}};
+  arm.assign(before_the_hole, 0.0);
+  seen.hiding = &arm;
+  EXPECT_FALSE(split.concave(hull, keys, keys, kRes, seen));
+}
+
 TEST(ConcaveSplit, TheVsPartsCoverEveryVoxelOnceHugThemAndLeaveTheOpeningFree) {
   std::vector<VoxelKey> keys = v_shape(40);
   const std::vector<VoxelKey> before = test::sorted(keys);

@@ -9,6 +9,7 @@
 
 #include "veer/geometry/convex_polytope.hpp"
 #include "veer/perception/inner_voxel_deletion.hpp"
+#include "veer/perception/shape_filter.hpp"
 #include "veer/perception/voxel_clustering.hpp"
 #include "veer/perception/voxel_hull.hpp"
 #include "veer/perception/voxel_key.hpp"
@@ -27,6 +28,9 @@ struct SplitOptions {
   /// space: no voxel of the cluster lies between them. A single view shows the front of a solid object, whose hull
   /// closes over the unseen (occupied) back: that is not a concavity. None: every far hull point counts.
   std::optional<Eigen::Vector3d> viewpoint_W{};
+  /// Shapes between the sensor and the cluster that hide it too (the robot's links, whose points were removed);
+  /// referenced, may be null.
+  const ShapeFilter* hiding{nullptr};
 };
 
 /// One part of a split cluster: a range of the cluster's (reordered) voxels and its hull.
@@ -73,8 +77,9 @@ class ConcaveSplit {
   bool judge(const geometry::ConvexPolytope& hull, std::span<const VoxelKey> voxels, double resolution_m,
              const SplitOptions& options);
   void set_occluders(std::span<const VoxelKey> occluders, double resolution_m);
-  // Whether a voxel of the occluders lies on the segment from p to the viewpoint.
-  [[nodiscard]] bool occluded(const Eigen::Vector3d& p, const Eigen::Vector3d& viewpoint, double resolution_m) const;
+  // Whether a voxel of the occluders (or a face neighbour of one: a voxel missing from a seen surface is no window)
+  // or a hiding shape lies on the segment from p to the viewpoint.
+  [[nodiscard]] bool occluded(const Eigen::Vector3d& p, const SplitOptions& options, double resolution_m) const;
   // The part of range `r` with its hull (its box when QuickHull fails).
   ClusterPart make_part(std::span<const VoxelKey> voxels, Range r, double resolution_m);
 
