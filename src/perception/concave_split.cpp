@@ -37,13 +37,21 @@ bool ConcaveSplit::concave(const geometry::ConvexPolytope& hull, std::span<const
 void ConcaveSplit::set_occluders(std::span<const VoxelKey> occluders, double resolution_m) {
   occluders_.clear();
   occluder_box_.setEmpty();
+  // Each voxel with its 26 neighbours: voxels missing from a seen surface (noise, a coarse camera) are no window.
   for (const VoxelKey& k : occluders) {
-    occluders_.push_back(k.packed());
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          occluders_.push_back(VoxelKey{static_cast<std::uint16_t>(k.x + dx), static_cast<std::uint16_t>(k.y + dy),
+                                        static_cast<std::uint16_t>(k.z + dz)}
+                                   .packed());
+        }
     occluder_box_.extend(voxel_centre(k, resolution_m));
   }
   std::sort(occluders_.begin(), occluders_.end());
+  occluders_.erase(std::unique(occluders_.begin(), occluders_.end()), occluders_.end());
   if (!occluder_box_.isEmpty()) {
-    const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * resolution_m);
+    const Eigen::Vector3d half = Eigen::Vector3d::Constant(1.5 * resolution_m);  // the grown voxels' cubes
     occluder_box_ = Eigen::AlignedBox3d(occluder_box_.min() - half, occluder_box_.max() + half);
   }
 }
@@ -68,14 +76,6 @@ bool ConcaveSplit::occluded(const Eigen::Vector3d& p, const SplitOptions& option
     VoxelKey key;
     if (t > t_box || !voxel_key(x.cast<float>(), inverse, key)) continue;
     if (occupied(key)) return true;
-    for (int axis = 0; axis < 3; ++axis) {
-      for (int step : {-1, 1}) {
-        VoxelKey n = key;
-        std::uint16_t& c = axis == 0 ? n.x : (axis == 1 ? n.y : n.z);
-        c = static_cast<std::uint16_t>(c + step);
-        if (occupied(n)) return true;
-      }
-    }
   }
   return false;
 }

@@ -25,8 +25,9 @@ struct SplitOptions {
   int max_parts{16};       ///< at most this many parts per cluster (>= 1); beyond it the last ranges stay whole
   int min_part_voxels{8};  ///< a range of fewer than twice this many voxels is not split further
   /// World frame, metres: the sensor's position. A far hull point counts only where the sensor sees it as free
-  /// space: no voxel of the cluster lies between them. A single view shows the front of a solid object, whose hull
-  /// closes over the unseen (occupied) back: that is not a concavity. None: every far hull point counts.
+  /// space: no voxel of the cluster, grown by one voxel (holes in a seen surface are no window), lies between them. A
+  /// single view shows the front of a solid object, whose hull closes over the unseen (occupied) back: that is not a
+  /// concavity. None: every far hull point counts.
   std::optional<Eigen::Vector3d> viewpoint_W{};
   /// Shapes between the sensor and the cluster that hide it too (the robot's links, whose points were removed);
   /// referenced, may be null.
@@ -77,8 +78,8 @@ class ConcaveSplit {
   bool judge(const geometry::ConvexPolytope& hull, std::span<const VoxelKey> voxels, double resolution_m,
              const SplitOptions& options);
   void set_occluders(std::span<const VoxelKey> occluders, double resolution_m);
-  // Whether a voxel of the occluders (or a face neighbour of one: a voxel missing from a seen surface is no window)
-  // or a hiding shape lies on the segment from p to the viewpoint.
+  // Whether a voxel of the occluders (grown by one voxel) or a hiding shape lies on the segment from p to the
+  // viewpoint.
   [[nodiscard]] bool occluded(const Eigen::Vector3d& p, const SplitOptions& options, double resolution_m) const;
   // The part of range `r` with its hull (its box when QuickHull fails).
   ClusterPart make_part(std::span<const VoxelKey> voxels, Range r, double resolution_m);
@@ -92,7 +93,7 @@ class ConcaveSplit {
   std::vector<Range> pending_;
   std::vector<std::pair<std::uint64_t, int>> cells_;  // (coarse cell, voxel index), sorted: the gap search
   std::vector<Eigen::Vector3d> samples_;
-  std::vector<std::uint64_t> occluders_;  // packed keys of the cluster, sorted
+  std::vector<std::uint64_t> occluders_;  // packed keys of the cluster grown by one voxel, sorted
   Eigen::AlignedBox3d occluder_box_;      // their cubes' bounding box
 };
 
