@@ -15,4 +15,5 @@ veer_add_layer(avoidance
     global_path.cpp
     global_replan.cpp
     escalation.cpp
+    static_step_off.cpp
   PUBLIC_DEPS veer::collision veer::planning veer::perception veer::robot veer::geometry)

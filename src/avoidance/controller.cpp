@@ -180,7 +180,9 @@ Decision decide(ControllerContext& c, ControllerMemory& m, const ControllerInput
     // A dead end: step aside if an obstacle is coming, else escalate (escalation.cpp) when it is due.
     Evasion aside = evade(c, m, in, distance, std::move(d));
     if (aside.taken) return std::move(aside.decision);
-    return escalate(c, m, in, distance, std::move(aside.decision));
+    Decision off = step_off_static(c, m, in, std::move(aside.decision));
+    if (off.action == Action::kNewPath) return off;
+    return escalate(c, m, in, distance, std::move(off));
   }
   return d;
 }

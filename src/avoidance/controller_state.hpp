@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -34,6 +35,8 @@ constexpr double kCheckHysteresis = 0.01;
 // A motion that starts (or ends) closer to the static scene than static_clearance must keep only this much
 // (m) less than its ends have, so that an arm already near a table can still move away from it.
 constexpr double kStaticSlack = 1e-3;
+// Joint speed (rad/s, every joint) below which the arm counts as at rest.
+constexpr double kAtRest = 1e-3;
 // Time step (s) at which a motion's clearance is forecast.
 constexpr double kForecastStep = 0.05;
 
@@ -160,6 +163,11 @@ struct Forecast {
 Forecast forecast_clearance(ControllerContext& c, const ControllerMemory& m, const ControllerInput& in,
                             const Eigen::VectorXd& target, double speed_scale, double horizon_s);
 
+/// Every joint of the arm slower than kAtRest.
+inline bool at_rest(const ControllerInput& in) {
+  return std::all_of(in.qdot.begin(), in.qdot.end(), [](double v) { return std::abs(v) < kAtRest; });
+}
+
 /// Turns `d` into a protective stop for `reason` (what it measured stays).
 Decision stop(Decision d, Reason reason);
 /// `d` switching to the new path `waypoints` for `reason`; remembers the waypoints as issued.
@@ -185,6 +193,9 @@ Decision escalate(ControllerContext& c, ControllerMemory& m, const ControllerInp
 /// goal (a hold while it runs; escalation.cpp). `d` unchanged elsewhere.
 Decision after_retreat(ControllerContext& c, ControllerMemory& m, const ControllerInput& in, double distance,
                        Decision d);
+/// At rest inside the static scene's model (kStaticSlack): a short joint motion off it, then on along the path
+/// (static_step_off.cpp). `d` unchanged elsewhere, or when no such motion keeps the obstacles as far.
+Decision step_off_static(ControllerContext& c, ControllerMemory& m, const ControllerInput& in, Decision d);
 /// After a step's decision: a decision that moves the arm ends the stop an escalation counts from.
 void settle_escalation(ControllerMemory& m, const Decision& d);
 

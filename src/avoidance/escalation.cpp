@@ -24,13 +24,6 @@ constexpr int kMaxRetreats = 3;
 // Random shortcut attempts on a global re-plan.
 constexpr int kGlobalShortcuts = 256;
 
-// Joint speed (rad/s, every joint) below which the arm counts as at rest.
-constexpr double kAtRest = 1e-3;
-
-bool at_rest(const ControllerInput& in) {
-  return std::all_of(in.qdot.begin(), in.qdot.end(), [](double v) { return std::abs(v) < kAtRest; });
-}
-
 bool stopped_by_obstacle(const Decision& d) {
   return d.action == Action::kStop && (d.reason == Reason::kNoLocalPath || d.reason == Reason::kLocalGoalBlocked ||
                                        d.reason == Reason::kTooClose || d.reason == Reason::kSeparation);

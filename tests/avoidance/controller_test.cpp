@@ -8,10 +8,12 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include "arm_sweep.hpp"
 #include "support/dense_truth.hpp"
 #include "support/voxel_boxes.hpp"
+#include "veer/avoidance/obstacle_checker.hpp"
 #include "veer/avoidance/static_obstacles.hpp"
 #include "veer/error.hpp"
 #include "veer/robot/baxter.hpp"
@@ -490,6 +492,56 @@ TEST(ControllerEscalation, WithoutAnyRePlanTheArmRetreatsToMoreClearanceAndTries
   d = step_at(c, retreat, retreat.length(), &set);
   EXPECT_EQ(d.action, Action::kStop);
   EXPECT_TRUE(d.escalated) << to_string(d.reason);
+}
+
+// The plant's tracking error can leave the arm a fraction of a millimetre inside the static scene's model, where no
+// plan can start. At a dead end, at rest there, the arm first steps off the scene by a short joint motion along
+// which it only moves away from the scene and keeps its clearance from the obstacle.
+TEST(ControllerEscalation, AnArmAtRestInsideTheStaticSceneStepsOffItFirst) {
+  Fixture f;
+  const test::VoxelBox cube = f.cube_at(0.6, 0.08);
+  const auto set = test::make_obstacles(std::span(&cube, 1), kResolution);
+  const double s_arm = 0.3;
+  const VectorXd q = f.path.at(s_arm);
+  // A plate under the hand, raised until the arm's padded shapes reach 0.5 mm into it.
+  geometry::PlacedShape plate{geometry::Box::from_size(Vector3d(0.6, 0.6, 0.02))};
+  const Vector3d hand = f.hand_at(q);
+  plate.X_WS.translation() = Vector3d(hand.x(), hand.y(), hand.z() - 0.2);
+  const auto static_clearance = [&f](const geometry::PlacedShape& shape, const VectorXd& at) {
+    return ObstacleChecker(f.robot.chain, f.robot.collision, static_obstacle_set(std::span(&shape, 1)))
+        .static_clearance(at);
+  };
+  plate.X_WS.translation().z() += static_clearance(plate, q) + 5e-4;
+  ASSERT_NEAR(static_clearance(plate, q), -5e-4, 1e-6);
+
+  ControllerConfig config = narrow_region_config();
+  config.escalation.widen = 1.0;
+  Controller c(f.robot, std::span(&plate, 1), config);
+  const Decision d = step_at(c, f.path, s_arm, &set);
+  ASSERT_EQ(d.action, Action::kNewPath) << to_string(d.reason);
+  EXPECT_TRUE(d.escalated);
+  ASSERT_GE(d.path->waypoint_count(), 3);
+  EXPECT_EQ(d.path->front(), q);
+  EXPECT_EQ(d.path->back(), f.path.back());
+  const std::vector<VectorXd> step = {d.path->waypoint(0), d.path->waypoint(1)};
+  EXPECT_GT(static_clearance(plate, step[1]), 0.004) << "off the plate by more than the plant's tracking error";
+  EXPECT_LT((step[1] - step[0]).cwiseAbs().maxCoeff(), 0.05) << "a short step";
+  // Ground truth along the step: the cube stays at least as far as the path clearance (or as it was).
+  const geometry::PlacedShape cube_shape = cube.shape(kResolution);
+  const std::vector<VectorXd> at_start = {q, q};
+  const double before = test::dense_truth(f.robot.chain, f.robot.collision, f.bound, at_start,
+                                          std::span(&cube_shape, 1), 0.0, 5e-4, false)
+                            .min_clearance;
+  const double along =
+      test::dense_truth(f.robot.chain, f.robot.collision, f.bound, step, std::span(&cube_shape, 1), 0.0, 5e-4, false)
+          .min_clearance;
+  EXPECT_GT(along, std::min(before, c.config().safe_distance_m) - 0.006);
+
+  // The same dead end with the arm clear of the plate (1 cm lower): no step off, escalation as usual.
+  plate.X_WS.translation().z() -= 0.01;
+  Controller clear(f.robot, std::span(&plate, 1), config);
+  const Decision held = step_at(clear, f.path, s_arm, &set);
+  EXPECT_EQ(held.action, Action::kStop) << to_string(held.reason);
 }
 
 TEST(Controller, NoLocalPathWithinTheBudgetStopsAndRetriesOnTheNextFrame) {

@@ -1,0 +1,74 @@
+// Stepping off the static scene. The plant's tracking error (a new path taken up while the arm moves) can leave the
+// arm a fraction of a millimetre inside the static scene's model, a table say. From there no motion can be proven to
+// keep off the scene and no plan can start: stopped for good. At rest there, the arm first moves one joint a little,
+// the way that takes it farthest off the scene, on a motion along which its static clearance only grows and its
+// clearance from where the obstacles are stays above what a path must keep (or what the arm has, when
+// less). The path ahead is then judged from there as usual.
+#include <algorithm>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "controller_state.hpp"
+
+namespace veer::avoidance::detail {
+namespace {
+
+// Joint steps (rad) tried, one joint at a time, both ways.
+constexpr double kSteps[] = {0.01, 0.02, 0.04};
+// Points at which a step's clearances are sampled (the steps are a few millimetres of link motion).
+constexpr int kSamples = 8;
+// Static clearance (m) a step must reach: clear of the model by more than the plant's tracking error.
+constexpr double kOffBy = 0.004;
+
+// Static clearance grows along q -> target, and the clearance from where the obstacles are stays above the path
+// clearance (or what the arm has, when less).
+bool steps_off(const ControllerContext& c, const ObstacleQuery& where_they_are, const Eigen::VectorXd& q,
+               const Eigen::VectorXd& target) {
+  double previous = c.checker.static_clearance(q);
+  const double kept = std::min(where_they_are.dynamic_clearance(q), c.path_clearance());
+  for (int k = 1; k <= kSamples; ++k) {
+    const Eigen::VectorXd p = q + (static_cast<double>(k) / kSamples) * (target - q);
+    const double clearance = c.checker.static_clearance(p);
+    if (!(clearance > previous) || !(where_they_are.dynamic_clearance(p) >= kept)) return false;
+    previous = clearance;
+  }
+  return true;
+}
+
+}  // namespace
+
+Decision step_off_static(ControllerContext& c, ControllerMemory& m, const ControllerInput& in, Decision d) {
+  if (!at_rest(in) || !(c.checker.static_clearance(c.q) < kStaticSlack)) return d;
+  const std::optional<planning::PathPosition> position = c.arm_position(in);
+  if (!position) return d;
+  const Eigen::VectorXd& q = c.q;
+  const ObstacleQuery where_they_are = c.query(m.seen, 0.0, 0.0);
+  double best_clearance = kOffBy;
+  Eigen::VectorXd best;
+  for (int j = 0; j < q.size(); ++j) {
+    for (double step : kSteps) {
+      for (double sign : {1.0, -1.0}) {
+        Eigen::VectorXd candidate = q;
+        candidate[j] += sign * step;
+        const std::span<const double> values(candidate.data(), static_cast<std::size_t>(candidate.size()));
+        if (!c.robot.chain.within_limits(values)) continue;
+        const double clearance = c.checker.static_clearance(candidate);
+        if (clearance > best_clearance && steps_off(c, where_they_are, q, candidate)) {
+          best_clearance = clearance;
+          best = std::move(candidate);
+        }
+      }
+    }
+  }
+  if (best.size() != q.size()) return d;
+  // Off the scene, then on along the rest of the path from the arm's place on it.
+  std::vector<Eigen::VectorXd> waypoints = {q, best};
+  const planning::JointPath rest = in.path->sub_path(*position);
+  waypoints.insert(waypoints.end(), rest.waypoints().begin(), rest.waypoints().end());
+  d = issue(m, std::move(d), std::move(waypoints), Reason::kReplanned);
+  d.escalated = true;
+  return d;
+}
+
+}  // namespace veer::avoidance::detail
