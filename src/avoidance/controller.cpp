@@ -150,9 +150,13 @@ Decision decide(ControllerContext& c, ControllerMemory& m, const ControllerInput
   const SeparationLimit separation = separation_limit(c, m, in, closest);
   d.separation = separation.terms;
   if (separation.factor <= 0.0 && !m.stopped_close && distance >= config.stop_distance_m) {
-    // It cannot stop in time on this path: step aside if an obstacle is coming, else brake.
+    // It cannot stop in time on this path: step aside if an obstacle is coming, else brake, and when that lasts
+    // (a person holding still within the separation distance of the path ahead), escalate to another way.
     Evasion aside = evade(c, m, in, distance, std::move(d));
-    return aside.taken ? std::move(aside.decision) : stop(std::move(aside.decision), Reason::kSeparation);
+    if (aside.taken) return std::move(aside.decision);
+    Decision off = step_off_static(c, m, in, stop(std::move(aside.decision), Reason::kSeparation));
+    if (off.action == Action::kNewPath) return off;
+    return escalate(c, m, in, distance, std::move(off));
   }
 
   // Too close: a protective stop (latched until the resume distance), unless stopping is what is unsafe.

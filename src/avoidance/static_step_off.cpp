@@ -1,10 +1,11 @@
 // Stepping off the static scene. The plant's tracking error (a new path taken up while the arm moves) can leave the
 // arm a fraction of a millimetre inside the static scene's model, a table say. From there no motion can be proven to
-// keep off the scene and no plan can start: stopped for good. At rest there, the arm first moves one joint a little,
-// the way that takes it farthest off the scene, on a motion along which its static clearance only grows and its
+// keep off the scene and no plan can start: stopped for good. At rest there, the arm first moves one or two joints a
+// little, the way that takes it farthest off the scene, on a motion along which its static clearance only grows and its
 // clearance from where the obstacles are stays above what a path must keep (or what the arm has, when
 // less). The path ahead is then judged from there as usual.
 #include <algorithm>
+#include <limits>
 #include <span>
 #include <utility>
 #include <vector>
@@ -44,21 +45,46 @@ Decision step_off_static(ControllerContext& c, ControllerMemory& m, const Contro
   if (!position) return d;
   const Eigen::VectorXd& q = c.q;
   const ObstacleQuery where_they_are = c.query(m.seen, 0.0, 0.0);
-  double best_clearance = kOffBy;
-  Eigen::VectorXd best;
+  // One joint at a time; then the one joint that steps off most combined with each other joint's steps (where the
+  // first alone would bring the arm closer to the obstacles, a second can keep it away).
+  std::vector<Eigen::VectorXd> candidates;
+  int off_joint = -1;
+  double off_most = -std::numeric_limits<double>::infinity();
+  Eigen::VectorXd off_step = Eigen::VectorXd::Zero(q.size());
   for (int j = 0; j < q.size(); ++j) {
     for (double step : kSteps) {
       for (double sign : {1.0, -1.0}) {
-        Eigen::VectorXd candidate = q;
-        candidate[j] += sign * step;
-        const std::span<const double> values(candidate.data(), static_cast<std::size_t>(candidate.size()));
-        if (!c.robot.chain.within_limits(values)) continue;
-        const double clearance = c.checker.static_clearance(candidate);
-        if (clearance > best_clearance && steps_off(c, where_they_are, q, candidate)) {
-          best_clearance = clearance;
-          best = std::move(candidate);
+        Eigen::VectorXd delta = Eigen::VectorXd::Zero(q.size());
+        delta[j] = sign * step;
+        const double clearance = c.checker.static_clearance(q + delta);
+        if (clearance > off_most) {
+          off_most = clearance;
+          off_joint = j;
+          off_step = delta;
         }
+        candidates.push_back(q + delta);
       }
+    }
+  }
+  for (int k = 0; k < q.size(); ++k) {
+    if (k == off_joint) continue;
+    for (double step : kSteps) {
+      for (double sign : {1.0, -1.0}) {
+        Eigen::VectorXd candidate = q + off_step;
+        candidate[k] += sign * step;
+        candidates.push_back(std::move(candidate));
+      }
+    }
+  }
+  double best_clearance = kOffBy;
+  Eigen::VectorXd best;
+  for (const Eigen::VectorXd& candidate : candidates) {
+    const std::span<const double> values(candidate.data(), static_cast<std::size_t>(candidate.size()));
+    if (!c.robot.chain.within_limits(values)) continue;
+    const double clearance = c.checker.static_clearance(candidate);
+    if (clearance > best_clearance && steps_off(c, where_they_are, q, candidate)) {
+      best_clearance = clearance;
+      best = candidate;
     }
   }
   if (best.size() != q.size()) return d;

@@ -735,6 +735,39 @@ TEST(SeparationMonitoring, KeepsTheProtectiveSeparationOnTopOfTheSafeDistanceWhe
   EXPECT_LT(previous_factor, 1.0);
 }
 
+// A person holding still closer to the path ahead than the separation an approach needs: the arm, at rest, may not
+// move on along its path; after escalation.after it escalates to another way instead of waiting for good.
+TEST(SeparationMonitoring, AStillObstacleThatHoldsTheArmInASeparationStopIsEscalatedPast) {
+  Fixture f;
+  const double s = 0.3;
+  ControllerConfig config = ssm_config();
+  config.real_time = false;
+  // The obstacle ahead, placed where the arm at rest gets a separation stop.
+  std::optional<StillObstacleAhead> o;
+  for (double ahead = 0.6; ahead > 0.1 && !o; ahead -= 0.01) {
+    StillObstacleAhead candidate(f, s + ahead);
+    Controller probe(f.robot, {}, config);
+    (void)step_at(probe, f.path, s, &candidate.first, 0.0);
+    const Decision d = step_at(probe, f.path, s, &candidate.second, candidate.second.timestamp_s);  // tracked still
+    if (d.reason == Reason::kSeparation && d.action == Action::kStop) o.emplace(f, s + ahead);
+  }
+  ASSERT_TRUE(o.has_value()) << "no placement gives a separation stop";
+  Controller c(f.robot, {}, config);
+  bool escalated = false;
+  double t = 0.0;
+  for (; t < config.escalation.after_s + 0.5 && !escalated; t += config.control_period_s) {
+    o->first.timestamp_s = t;
+    const Decision d = step_at(c, f.path, s, &o->first, t);
+    if (!d.escalated) {
+      EXPECT_EQ(d.reason, Reason::kSeparation) << "t " << t;
+      EXPECT_EQ(d.action, Action::kStop) << "t " << t;
+    }
+    escalated = d.escalated;
+  }
+  EXPECT_TRUE(escalated);
+  EXPECT_GE(t, config.escalation.after_s) << "not before escalation.after";
+}
+
 TEST(SeparationMonitoring, AnObstacleOfUnknownSpeedCountsAsAPersonWalking) {
   Fixture f;
   const double s = 0.3;
