@@ -32,6 +32,15 @@ std::vector<std::string> suite_files() {
 // every other; that the goal stays unreached is asserted too, so that the day it is reached this list must shrink.
 const std::map<std::string, std::string> kGoalNotReachedYet = {};
 
+// Scenarios in which the arm still touches the static scene (the table), and why. That it still does is asserted,
+// so that the day it no longer does this list must shrink; every other scenario must keep off it.
+const std::map<std::string, std::string> kTouchesTheStaticSceneYet = {
+    {"noisy_camera.yaml",
+     "a step aside from a forearm forecast to hit the arm wherever it stops is taken at speed towards the table; the "
+     "plant's momentum, braked on a later stop, carries the arm 9 mm into it"},
+    {"sweep_right.yaml", "the same: the only step away from the forearm swung at the arm grazes the table by 0.5 mm"},
+};
+
 class SuiteOutcome : public testing::TestWithParam<std::string> {};
 
 TEST_P(SuiteOutcome, AvoidanceKeepsItsPromiseByGroundTruth) {
@@ -48,6 +57,13 @@ TEST_P(SuiteOutcome, AvoidanceKeepsItsPromiseByGroundTruth) {
     EXPECT_FALSE(r.reached_goal) << file << ": now reached; take it off kGoalNotReachedYet (" << known->second << ")";
   } else if (s.expect.feasible) {
     EXPECT_TRUE(r.reached_goal) << file << ": a feasible goal was not reached";
+  }
+  if (const auto known = kTouchesTheStaticSceneYet.find(GetParam()); known != kTouchesTheStaticSceneYet.end()) {
+    EXPECT_LT(r.min_static_clearance, 0.0)
+        << file << ": now off the static scene; take it off kTouchesTheStaticSceneYet (" << known->second << ")";
+  } else {
+    EXPECT_FALSE(r.min_static_clearance < 0.0)
+        << file << ": the arm reached " << -r.min_static_clearance << " m into the static scene";
   }
   const PlantLimits limits = plant_limits(s);
   EXPECT_LE(r.max_joint_acceleration_rad_s2, limits.max_acceleration.maxCoeff() + 1e-9) << file;
