@@ -61,10 +61,6 @@ bool state_fits(const ControllerInput& in, int dof) {
          std::isfinite(in.t_s) && in.path != nullptr && in.path->dimension() == dof;
 }
 
-bool usable(const perception::ObstacleSet& set) {
-  return set.status == perception::FrameStatus::kOk || set.status == perception::FrameStatus::kHullFallback;
-}
-
 // A new frame: the monitor measures it, the tracker estimates its obstacles' velocities, and the path ahead is
 // checked against it or, when obstacles move, against where they may be within the prediction horizon.
 void take_frame(ControllerContext& c, ControllerMemory& m, const perception::ObstacleSet& set, double t_s) {
@@ -75,7 +71,7 @@ void take_frame(ControllerContext& c, ControllerMemory& m, const perception::Obs
   m.plan_failed = false;
   m.ahead = m.seen;
   m.obstacle_speed = 0.0;
-  if (!usable(set)) return;
+  if (!perception::usable(set.status)) return;
   const auto velocities = m.tracker.update(set);
   m.obstacle_speed = m.tracker.max_speed();
   if (c.config.prediction_horizon_s > 0.0 && m.obstacle_speed > c.config.min_tracked_speed_mps) {
@@ -134,7 +130,7 @@ Decision decide(ControllerContext& c, ControllerMemory& m, const ControllerInput
   if (in.new_frame || in.obstacles != m.seen || in.obstacles->frame_id() != m.seen_frame) {
     take_frame(c, m, *in.obstacles, in.t_s);
   }
-  if (!usable(*m.seen)) return stop(std::move(d), Reason::kUnusableFrame);
+  if (!perception::usable(m.seen->status)) return stop(std::move(d), Reason::kUnusableFrame);
   if (!(in.t_s - m.seen->timestamp_s <= config.camera_latency_s + config.stale_timeout_s)) {
     return stop(std::move(d), Reason::kStaleData);
   }

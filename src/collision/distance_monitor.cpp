@@ -23,10 +23,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool usable(const perception::ObstacleSet& set) {
-  return set.status == perception::FrameStatus::kOk || set.status == perception::FrameStatus::kHullFallback;
-}
-
 // Enclosing capsule of a padded shape (segment along local z): exact for cylinders and capsules
 // (every point of a cylinder is within its radius of its axis segment), a ball otherwise.
 struct CapsuleOf {
@@ -100,7 +96,7 @@ void DistanceMonitor::clear_obstacles() {
 
 void DistanceMonitor::set_obstacles(const perception::ObstacleSet& set) {
   set_ = &set;
-  obstacle_count_ = usable(set) ? static_cast<int>(set.obstacles.size()) : 0;
+  obstacle_count_ = perception::usable(set.status) ? static_cast<int>(set.obstacles.size()) : 0;
   if (obstacle_count_ > cache_stride_) {
     // Growing the per-pair storage (warm-up only): caches restart cold.
     const int stride = std::max(obstacle_count_, 2 * cache_stride_);
@@ -153,7 +149,7 @@ const MonitorResult& DistanceMonitor::measure(std::span<const double> q, const M
 }
 
 const MonitorResult& DistanceMonitor::measure(const robot::LinkPoses& poses, const MeasureRequest& request) {
-  if (set_ == nullptr || !usable(*set_)) {
+  if (set_ == nullptr || !perception::usable(set_->status)) {
     fail(MonitorStatus::kNoObstacleData);
     return result_;
   }

@@ -25,10 +25,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Clearances are capped before they set a step so that the closed forms stay finite.
 constexpr double kMaxClearance = 100.0;
 
-bool usable(const perception::ObstacleSet& set) {
-  return set.status == perception::FrameStatus::kOk || set.status == perception::FrameStatus::kHullFallback;
-}
-
 }  // namespace
 
 const char* to_string(PathStatus status) {
@@ -274,7 +270,7 @@ const PathCheckResult& PathChecker::check(std::span<const Eigen::VectorXd> waypo
     declare(PathStatus::kInvalidInput, CollisionSource::kNone, start, 0.0, -1, -1);
     return finish();
   }
-  if (!usable(obstacles)) {
+  if (!perception::usable(obstacles.status)) {
     declare(PathStatus::kNoObstacleData, CollisionSource::kNone, start, 0.0, -1, -1);
     return finish();
   }

@@ -23,10 +23,6 @@ double proven_distance(const geometry::DistanceResult& r, bool& exact) {
   return r.lower_bound;
 }
 
-bool usable(perception::FrameStatus status) {
-  return status == perception::FrameStatus::kOk || status == perception::FrameStatus::kHullFallback;
-}
-
 }  // namespace
 
 TrueClearance ClearanceMeter::measure(std::span<const geometry::PlacedShape> arm_W,
@@ -69,7 +65,7 @@ bool meets_box(const geometry::PlacedShape& shape_W, const Eigen::AlignedBox3d& 
 }
 
 bool represented(const perception::ObstacleSet& set, const geometry::PlacedShape& shape_W, double tolerance_m) {
-  if (!usable(set.status)) return false;
+  if (!perception::usable(set.status)) return false;
   geometry::DistanceOptions options;
   options.cutoff = tolerance_m;  // only "within tolerance or not" matters
   for (const auto& obstacle : set.obstacles) {

@@ -29,10 +29,6 @@ constexpr double kAtRest = 1e-3;
 // can still leave it.
 constexpr double kStaticSlack = 1e-3;
 
-bool usable(const perception::ObstacleSet& set) {
-  return set.status == perception::FrameStatus::kOk || set.status == perception::FrameStatus::kHullFallback;
-}
-
 Decision stop(Decision d, Reason reason) {
   d.action = Action::kStop;
   d.reason = reason;
@@ -172,7 +168,7 @@ Decision ReplanGlobalPolicy::step(const PolicyInput& in) {
     st.seen_frame = in.obstacles->frame_id();
   }
   const perception::ObstacleSet& set = *st.seen;
-  if (!usable(set)) return stop(std::move(d), Reason::kUnusableFrame);
+  if (!perception::usable(set.status)) return stop(std::move(d), Reason::kUnusableFrame);
   if (!(in.t_s - set.timestamp_s <= config.camera_latency_s + config.stale_timeout_s)) {
     return stop(std::move(d), Reason::kStaleData);
   }

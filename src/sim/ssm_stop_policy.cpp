@@ -18,10 +18,6 @@ namespace {
 
 using avoidance::Reason;
 
-bool usable(const perception::ObstacleSet& set) {
-  return set.status == perception::FrameStatus::kOk || set.status == perception::FrameStatus::kHullFallback;
-}
-
 Decision stop(Decision d, Reason reason) {
   d.action = Action::kStop;
   d.reason = reason;
@@ -88,10 +84,10 @@ Decision SsmStopPolicy::step(const PolicyInput& in) {
     st.seen = in.obstacles;
     st.seen_frame = in.obstacles->frame_id();
     st.monitor.set_obstacles(*in.obstacles);
-    if (usable(*in.obstacles)) (void)st.tracker.update(*in.obstacles);
+    if (perception::usable(in.obstacles->status)) (void)st.tracker.update(*in.obstacles);
   }
   const perception::ObstacleSet& set = *st.seen;
-  if (!usable(set)) return stop(std::move(d), Reason::kUnusableFrame);
+  if (!perception::usable(set.status)) return stop(std::move(d), Reason::kUnusableFrame);
   if (!(in.t_s - set.timestamp_s <= config.camera_latency_s + config.stale_timeout_s)) {
     return stop(std::move(d), Reason::kStaleData);
   }

@@ -27,6 +27,11 @@ enum class FrameStatus {
   kRejectedTimestamp,  ///< the timestamp is not finite or older than the previous frame's
 };
 
+/// The frame's obstacle set describes the workspace (kOk or kHullFallback): only then may "no obstacles" be read.
+[[nodiscard]] constexpr bool usable(FrameStatus status) noexcept {
+  return status == FrameStatus::kOk || status == FrameStatus::kHullFallback;
+}
+
 /// Name of a status for logs and the CLI ("ok", "hull_fallback", "no_valid_points", "bad_input", "blind",
 /// "rejected_timestamp").
 [[nodiscard]] const char* frame_status_name(FrameStatus status);
