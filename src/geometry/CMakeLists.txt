@@ -2,6 +2,7 @@ veer_add_layer(geometry
   SOURCES
     primitive_support.cpp
     convex_polytope.cpp
+    cylinder_polytope_distance.cpp
     shape.cpp
     shape_bounds.cpp
     simplex.cpp

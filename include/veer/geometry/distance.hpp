@@ -230,6 +230,12 @@ template <SupportMap A, SupportMap B>
   return r;
 }
 
+// The kernel for a cylinder against a polytope (the path checker's and monitor's most common pair)
+// is compiled once, in the library's small translation unit (distance.cpp): there GCC's inliner has
+// the budget to inline the kernel's small helpers, which it stops doing in large translation units.
+extern template DistanceResult distance(const CylinderSupport&, const Eigen::Isometry3d&, const PolytopeSupport&,
+                                        const Eigen::Isometry3d&, const DistanceOptions&, DistanceCache&);
+
 /// Distance between two placed shapes (each grown by its `margin`): dispatches once on the shape
 /// types, then runs the templated kernel above. Never throws: validate the shapes where they enter
 /// the program (see validate()); non-finite poses give kInvalidInput.
