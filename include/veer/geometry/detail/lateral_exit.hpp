@@ -75,7 +75,7 @@ template <SupportMap A, SupportMap B>
     // Both witnesses are in A's frame (the segment sits at A's origin). B's is a convex combination
     // of B's support points, so a point of B whatever the accuracy of the query.
     const Eigen::Vector3d p = axis.p_WB;
-    const double rho = std::hypot(p.x(), p.y());
+    const double rho = std::sqrt(p.x() * p.x() + p.y() * p.y());
     const double side = rim.radius - rho;
     const double end = rim.half_length - std::abs(p.z());
     if (!(side > 0.0) || !(side <= end) || std::abs(axis.p_WA.z()) >= rim.half_length) return false;
