@@ -65,8 +65,9 @@ bool triangle_interior(const std::array<Eigen::Vector3d, 4>& q, const Eigen::Vec
 // a few products more than Newton's step and gains an order of convergence. Writes the next
 // direction (not unit) and whether the step is final; false when g is not locally convex in the
 // angle (the rim is not where the closest point is).
-[[gnu::always_inline]] inline bool rim_halley_step(double radius, const Eigen::Vector2d& u, const Eigen::Vector3d& d, const Eigen::Vector3d& e,
-                     double inv_ee, Eigen::Vector2d& next, bool& last) {
+[[gnu::always_inline]] inline bool rim_halley_step(double radius, const Eigen::Vector2d& u, const Eigen::Vector3d& d,
+                                                   const Eigen::Vector3d& e, double inv_ee, Eigen::Vector2d& next,
+                                                   bool& last) {
   const double c = u.x();
   const double s = u.y();
   const double slope = -radius * (d.y() * c - d.x() * s);
