@@ -64,7 +64,8 @@ bool triangle_interior(const std::array<Eigen::Vector3d, 4>& q, const Eigen::Vec
 // point r (c, s, z), P' = r * tangent, P'' = -r * radial. On a fixed edge the third derivative costs
 // a few products more than Newton's step and gains an order of convergence. Writes the next
 // direction (not unit) and whether the step is final; false when g is not locally convex in the
-// angle (the rim is not where the closest point is).
+// angle (the rim is not where the closest point is). Forced inline: GCC kept it out of line, and
+// the call sat on the warm query's critical path (measured: about 5 % of a warm query).
 [[gnu::always_inline]] inline bool rim_halley_step(double radius, const Eigen::Vector2d& u, const Eigen::Vector3d& d,
                                                    const Eigen::Vector3d& e, double inv_ee, Eigen::Vector2d& next,
                                                    bool& last) {
