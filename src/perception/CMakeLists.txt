@@ -18,6 +18,7 @@ veer_add_layer(perception
     shape_filter.cpp
     static_background.cpp
     voxel_clustering.cpp
+    voxel_extent.cpp
     voxel_hull.cpp
     voxel_obstacles.cpp
     voxel_octree.cpp

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <optional>
 
+#include "voxel_extent.hpp"
+
 namespace veer::perception {
 namespace {
 
@@ -140,20 +142,12 @@ ClusterPart ConcaveSplit::make_part(std::span<const VoxelKey> voxels, Range r, d
       survivors_.assign(members.begin(), members.end());
       break;
   }
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  Eigen::AlignedBox3d box;
-  for (const VoxelKey& v : members) {
-    const Eigen::Vector3d c = voxel_centre(v, resolution_m);
-    centroid += c;
-    box.extend(c);
-  }
-  centroid /= static_cast<double>(members.size());
-  const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * resolution_m);
-  box = Eigen::AlignedBox3d(box.min() - half, box.max() + half);
+  const detail::VoxelExtent extent = detail::voxel_extent(members, resolution_m);
   std::optional<geometry::ConvexPolytope> hull = try_voxel_hull(survivors_, resolution_m, hull_method_);
   const bool fallback = !hull.has_value();
-  if (fallback) hull = box_hull(box);  // still conservative: the box contains every voxel cube
-  return ClusterPart{std::move(*hull), r.first, r.count, static_cast<int>(survivors_.size()), centroid, box, fallback};
+  if (fallback) hull = box_hull(extent.aabb_W);  // still conservative: the box contains every voxel cube
+  const int survivors = static_cast<int>(survivors_.size());
+  return ClusterPart{std::move(*hull), r.first, r.count, survivors, extent.centroid_W, extent.aabb_W, fallback};
 }
 
 bool ConcaveSplit::cut(std::span<VoxelKey> voxels, Range r, double resolution_m) {

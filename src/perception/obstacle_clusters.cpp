@@ -1,5 +1,7 @@
 #include "veer/perception/obstacle_clusters.hpp"
 
+#include "voxel_extent.hpp"
+
 namespace veer::perception {
 
 void ObstacleClusters::clear() {
@@ -19,20 +21,11 @@ void ObstacleClusters::run(std::span<const VoxelKey> voxels, int min_voxels, dou
       noise_voxels_ += static_cast<long>(members.size());
       continue;
     }
-    ClusterSummary summary{static_cast<int>(kept_voxels.size()), static_cast<int>(members.size()),
-                           Eigen::Vector3d::Zero(), Eigen::AlignedBox3d()};
-    for (int i : members) {
-      const VoxelKey& v = voxels[i];
-      kept_voxels.push_back(v);
-      const Eigen::Vector3d centre = voxel_centre(v, resolution_m);
-      summary.centroid_W += centre;
-      summary.aabb_W.extend(centre);
-    }
-    summary.centroid_W /= static_cast<double>(members.size());
-    // The box of the centres, grown by half a voxel: the box of the cubes.
-    const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * resolution_m);
-    summary.aabb_W = Eigen::AlignedBox3d(summary.aabb_W.min() - half, summary.aabb_W.max() + half);
-    clusters_.push_back(summary);
+    const int first = static_cast<int>(kept_voxels.size());
+    for (int i : members) kept_voxels.push_back(voxels[i]);
+    const std::span<const VoxelKey> kept(kept_voxels.data() + first, members.size());
+    const detail::VoxelExtent extent = detail::voxel_extent(kept, resolution_m);
+    clusters_.push_back({first, static_cast<int>(members.size()), extent.centroid_W, extent.aabb_W});
   }
 }
 

@@ -9,6 +9,7 @@
 #include "veer/error.hpp"
 #include "veer/perception/inner_voxel_deletion.hpp"
 #include "veer/perception/voxel_hull.hpp"
+#include "voxel_extent.hpp"
 
 namespace veer::perception {
 
@@ -25,18 +26,8 @@ void add_voxel_obstacle(std::span<const VoxelKey> voxels, ObstacleSet& set) {
     throw InputError("add_voxel_obstacle: voxels: a key occurs twice (keys must be unique)");
   }
 
-  // The pipeline's cluster bookkeeping: centres summed in member order, box of the centres grown by
-  // half a voxel (the same operations, so the same floating-point results).
-  Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();
-  Eigen::AlignedBox3d aabb_W;
-  for (const VoxelKey& k : voxels) {
-    const Eigen::Vector3d centre = voxel_centre(k, r);
-    centroid_W += centre;
-    aabb_W.extend(centre);
-  }
-  centroid_W /= static_cast<double>(voxels.size());
-  const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * r);
-  aabb_W = Eigen::AlignedBox3d(aabb_W.min() - half, aabb_W.max() + half);
+  // The pipeline's cluster bookkeeping, so the same voxels give the same figures.
+  const detail::VoxelExtent extent = detail::voxel_extent(voxels, r);
 
   std::vector<VoxelKey> reduced;
   InnerVoxelDeletion().run(voxels, reduced);
@@ -51,7 +42,7 @@ void add_voxel_obstacle(std::span<const VoxelKey> voxels, ObstacleSet& set) {
   set.counts.clusters += 1;
   set.counts.voxels_after_deletion += static_cast<long>(reduced.size());
   set.counts.hull_vertices += hull_W.vertex_count();
-  set.obstacles.push_back({std::move(hull_W), centroid_W, aabb_W, static_cast<int>(keys.size()),
+  set.obstacles.push_back({std::move(hull_W), extent.centroid_W, extent.aabb_W, static_cast<int>(keys.size()),
                            static_cast<int>(reduced.size()), first_voxel});
 }
 
