@@ -12,17 +12,7 @@ void ClusterDeletion::run(std::span<const VoxelKey> voxels, std::span<const Clus
   for (const ClusterSummary& cluster : clusters) {
     const std::span<const VoxelKey> members =
         voxels.subspan(static_cast<std::size_t>(cluster.first_voxel), static_cast<std::size_t>(cluster.voxel_count));
-    switch (method_) {
-      case InnerDeletion::kFast:
-        fast_.run(members, cluster_survivors_);
-        break;
-      case InnerDeletion::kPaper:
-        delete_inner_voxels_multimap(members, cluster_survivors_);
-        break;
-      case InnerDeletion::kNone:
-        cluster_survivors_.assign(members.begin(), members.end());
-        break;
-    }
+    delete_inner_voxels(method_, members, fast_, cluster_survivors_);
     survivors_.insert(survivors_.end(), cluster_survivors_.begin(), cluster_survivors_.end());
     offsets_.push_back(static_cast<int>(survivors_.size()));
   }

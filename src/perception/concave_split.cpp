@@ -131,17 +131,7 @@ bool ConcaveSplit::judge(const geometry::ConvexPolytope& hull, std::span<const V
 ClusterPart ConcaveSplit::make_part(std::span<const VoxelKey> voxels, Range r, double resolution_m) {
   const std::span<const VoxelKey> members =
       voxels.subspan(static_cast<std::size_t>(r.first), static_cast<std::size_t>(r.count));
-  switch (deletion_) {
-    case InnerDeletion::kFast:
-      fast_deletion_.run(members, survivors_);
-      break;
-    case InnerDeletion::kPaper:
-      delete_inner_voxels_multimap(members, survivors_);
-      break;
-    case InnerDeletion::kNone:
-      survivors_.assign(members.begin(), members.end());
-      break;
-  }
+  delete_inner_voxels(deletion_, members, fast_deletion_, survivors_);
   const detail::VoxelExtent extent = detail::voxel_extent(members, resolution_m);
   std::optional<geometry::ConvexPolytope> hull = try_voxel_hull(survivors_, resolution_m, hull_method_);
   const bool fallback = !hull.has_value();

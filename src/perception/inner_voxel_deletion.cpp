@@ -99,4 +99,19 @@ void InnerVoxelDeletion::run(std::span<const VoxelKey> voxels, std::vector<Voxel
   pass(scratch_b_, 0, 1, 2, out);         // x extremes per (y, z) row
 }
 
+void delete_inner_voxels(InnerDeletion method, std::span<const VoxelKey> voxels, InnerVoxelDeletion& fast,
+                         std::vector<VoxelKey>& out) {
+  switch (method) {
+    case InnerDeletion::kFast:
+      fast.run(voxels, out);
+      return;
+    case InnerDeletion::kPaper:
+      delete_inner_voxels_multimap(voxels, out);
+      return;
+    case InnerDeletion::kNone:
+      out.assign(voxels.begin(), voxels.end());
+      return;
+  }
+}
+
 }  // namespace veer::perception

@@ -43,4 +43,9 @@ class InnerVoxelDeletion {
   std::vector<VoxelKey> scratch_b_;
 };
 
+/// Inner-voxel deletion of the unique keys `voxels` by `method`, replacing `out`: kFast with the buffers of
+/// `fast`, kPaper with delete_inner_voxels_multimap, kNone a copy of `voxels`.
+void delete_inner_voxels(InnerDeletion method, std::span<const VoxelKey> voxels, InnerVoxelDeletion& fast,
+                         std::vector<VoxelKey>& out);
+
 }  // namespace veer::perception
