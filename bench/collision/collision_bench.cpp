@@ -272,34 +272,52 @@ const Suite& suite() {
 
 enum class Step { kGiven, kSafeOnSuite, kGuaranteed };
 
+// One path of a suite, as check_suite_paths() checks it.
+struct SuitePath {
+  const std::vector<VectorXd>& path;
+  const perception::ObstacleSet& set;
+  bool collides;  // dense ground truth
+};
+
+// The loop of every path-suite benchmark: each iteration checks the next of the suite's `paths` paths (`path_at(i)`
+// gives path i; `colliding` of them collide), so the time is per path; sets the counters the suites share.
+template <class PathAt>
+void check_suite_paths(benchmark::State& state, const robot::RobotModel& robot,
+                       const collision::PathCheckOptions& options, std::size_t paths, int colliding, PathAt path_at) {
+  collision::PathChecker checker(robot.chain, robot.collision);
+  double checks = 0.0, octree_checks = 0.0, checked = 0.0;
+  int missed = 0, false_alarms = 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const SuitePath p = path_at(i);
+    const collision::PathCheckResult& r = checker.check(p.path, {}, p.set, options);
+    const bool hit = r.status == collision::PathStatus::kCollision;
+    checks += r.checks;
+    octree_checks += r.octree_checks;
+    checked += 1.0;
+    // Verdicts are counted over the first pass through the suite only.
+    if (checked <= static_cast<double>(paths)) {
+      missed += p.collides && !hit;
+      false_alarms += !p.collides && hit;
+    }
+    i = (i + 1) % paths;
+  }
+  state.counters["checks_per_path"] = checks / checked;
+  state.counters["octree_checks_per_path"] = octree_checks / checked;
+  state.counters["missed"] = missed;
+  state.counters["false_alarms"] = false_alarms;
+  state.counters["colliding_paths"] = colliding;
+  state.counters["paths"] = static_cast<double>(paths);
+}
+
 void BM_PathSuite(benchmark::State& state, collision::PathCheckOptions options, Step step) {
   const Suite& s = suite();
   if (step == Step::kSafeOnSuite) options.fixed_step = s.safe_step;
   if (step == Step::kGuaranteed) options.fixed_step = s.guaranteed_step;
-  collision::PathChecker checker(s.robot.chain, s.robot.collision);
-  double checks = 0.0, octree_checks = 0.0, paths = 0.0;
-  int missed = 0, false_alarms = 0;
-  std::size_t i = 0;
-  for (auto _ : state) {
+  check_suite_paths(state, s.robot, options, s.cases.size(), s.colliding, [&](std::size_t i) {
     const Case& c = s.cases[i];
-    const collision::PathCheckResult& r = checker.check(c.path, {}, c.set, options);
-    const bool hit = r.status == collision::PathStatus::kCollision;
-    checks += r.checks;
-    octree_checks += r.octree_checks;
-    paths += 1.0;
-    // Verdicts are counted over the first pass through the suite only.
-    if (paths <= static_cast<double>(s.cases.size())) {
-      missed += c.collides && !hit;
-      false_alarms += !c.collides && hit;
-    }
-    i = (i + 1) % s.cases.size();
-  }
-  state.counters["checks_per_path"] = checks / paths;
-  state.counters["octree_checks_per_path"] = octree_checks / paths;
-  state.counters["missed"] = missed;
-  state.counters["false_alarms"] = false_alarms;
-  state.counters["colliding_paths"] = s.colliding;
-  state.counters["paths"] = static_cast<double>(s.cases.size());
+    return SuitePath{c.path, c.set, c.collides};
+  });
   state.counters["step_rad"] = options.method == collision::StepMethod::kFixedStep ? options.fixed_step : 0.0;
 }
 
@@ -442,31 +460,11 @@ enum class Hulls { kWhole, kParts, kFineParts };
 
 void BM_ConcaveSuite(benchmark::State& state, collision::PathCheckOptions options, Hulls hulls) {
   const ConcaveSuite& s = concave_suite();
-  collision::PathChecker checker(s.robot.chain, s.robot.collision);
-  double checks = 0.0, octree_checks = 0.0, paths = 0.0;
-  int missed = 0, false_alarms = 0;
-  std::size_t i = 0;
-  for (auto _ : state) {
+  check_suite_paths(state, s.robot, options, s.cases.size(), s.colliding, [&](std::size_t i) {
     const ConcaveCase& c = s.cases[i];
-    const perception::ObstacleSet& set =
-        hulls == Hulls::kWhole ? c.whole : (hulls == Hulls::kParts ? c.parts : c.fine_parts);
-    const collision::PathCheckResult& r = checker.check(c.path, {}, set, options);
-    const bool hit = r.status == collision::PathStatus::kCollision;
-    checks += r.checks;
-    octree_checks += r.octree_checks;
-    paths += 1.0;
-    if (paths <= static_cast<double>(s.cases.size())) {
-      missed += c.collides && !hit;
-      false_alarms += !c.collides && hit;
-    }
-    i = (i + 1) % s.cases.size();
-  }
-  state.counters["checks_per_path"] = checks / paths;
-  state.counters["octree_checks_per_path"] = octree_checks / paths;
-  state.counters["missed"] = missed;
-  state.counters["false_alarms"] = false_alarms;
-  state.counters["colliding_paths"] = s.colliding;
-  state.counters["paths"] = static_cast<double>(s.cases.size());
+    return SuitePath{c.path, hulls == Hulls::kWhole ? c.whole : (hulls == Hulls::kParts ? c.parts : c.fine_parts),
+                     c.collides};
+  });
   state.counters["hulls_per_path"] =
       hulls == Hulls::kWhole ? 1.0 : (hulls == Hulls::kParts ? s.parts_per_case : s.fine_parts_per_case);
 }
