@@ -1,12 +1,14 @@
 find_package(octomap REQUIRED)
 find_package(Qhull REQUIRED)
 
+# The synthetic frames the tests use (veer_perception_test_support), compiled once for both.
+if(NOT TARGET veer_perception_test_support)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/perception/support ${PROJECT_BINARY_DIR}/tests/perception/support)
+endif()
+
 veer_add_benchmark(perception_bench
-  SOURCES
-    perception_bench.cpp
-    ${PROJECT_SOURCE_DIR}/tests/perception/support/synthetic_scene.cpp
-  DEPS veer::perception veer::io octomap Qhull::qhull_r)
-target_include_directories(perception_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/perception)
+  SOURCES perception_bench.cpp
+  DEPS veer::perception veer::io veer_perception_test_support octomap Qhull::qhull_r)
 
 # PCL is a benchmark-only baseline, optional at configure time (-DVEER_WITH_PCL=ON, needs libpcl-dev).
 # Debian's PCLConfig.cmake drags in VTK (and through it MPI) even for these components, so the

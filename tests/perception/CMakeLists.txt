@@ -1,9 +1,6 @@
 find_package(octomap REQUIRED)
 
-add_library(veer_perception_test_support STATIC support/synthetic_scene.cpp)
-target_include_directories(veer_perception_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(veer_perception_test_support PUBLIC veer::perception)
-veer_target_defaults(veer_perception_test_support)
+add_subdirectory(support)  # veer_perception_test_support
 
 veer_add_test(perception_test
   SOURCES
