@@ -15,6 +15,7 @@ veer_add_test(perception_test
     lattice_hull_test.cpp
     obstacle_clusters_test.cpp
     obstacle_pipeline_test.cpp
+    partly_hidden_velocity_test.cpp
     shape_filter_test.cpp
     static_background_test.cpp
     voxel_clustering_test.cpp
@@ -23,8 +24,8 @@ veer_add_test(perception_test
     voxel_octree_test.cpp
     voxeliser_test.cpp
     workspace_view_test.cpp
-  # veer::io reads the real clouds (tests may use any layer).
-  DEPS veer::perception veer::io veer_perception_test_support octomap)
+  # veer::io reads the real clouds, veer::avoidance tracks obstacles across frames (tests may use any layer).
+  DEPS veer::perception veer::io veer::avoidance veer_perception_test_support octomap)
 # The exact lattice hull is internal (src/perception/lattice_hull.hpp); tested directly.
 target_include_directories(perception_test PRIVATE ${PROJECT_SOURCE_DIR}/src/perception)
 
