@@ -174,6 +174,16 @@ collision::PathCheckOptions fixed(double step) {
   return o;
 }
 
+// A random configuration within the middle 60 % of each joint's range (7 draws of `unit`).
+VectorXd random_configuration(const robot::KinematicChain& chain, std::uniform_real_distribution<double>& unit,
+                              std::mt19937& rng) {
+  VectorXd q(7);
+  for (int j = 0; j < 7; ++j) {
+    q[j] = chain.lower_limits()[j] + (0.2 + 0.6 * unit(rng)) * (chain.upper_limits()[j] - chain.lower_limits()[j]);
+  }
+  return q;
+}
+
 const Suite& suite() {
   static const Suite s = [] {
     Suite suite;
@@ -182,14 +192,7 @@ const Suite& suite() {
     for (unsigned seed = 1; seed <= 100; ++seed) {
       std::mt19937 rng(seed);
       std::uniform_real_distribution<double> unit(0.0, 1.0);
-      auto random_q = [&] {
-        VectorXd q(7);
-        for (int j = 0; j < 7; ++j) {
-          q[j] =
-              chain.lower_limits()[j] + (0.2 + 0.6 * unit(rng)) * (chain.upper_limits()[j] - chain.lower_limits()[j]);
-        }
-        return q;
-      };
+      auto random_q = [&] { return random_configuration(chain, unit, rng); };
       Case c;
       c.path = {random_q()};
       const int waypoints = 2 + static_cast<int>(unit(rng) * 2);
@@ -393,14 +396,7 @@ const ConcaveSuite& concave_suite() {
     for (unsigned seed = 1; suite.cases.size() < 60 && seed < 1000; ++seed) {
       std::mt19937 rng(seed);
       std::uniform_real_distribution<double> unit(0.0, 1.0);
-      auto random_q = [&] {
-        VectorXd q(7);
-        for (int j = 0; j < 7; ++j) {
-          q[j] =
-              chain.lower_limits()[j] + (0.2 + 0.6 * unit(rng)) * (chain.upper_limits()[j] - chain.lower_limits()[j]);
-        }
-        return q;
-      };
+      auto random_q = [&] { return random_configuration(chain, unit, rng); };
       ConcaveCase c;
       c.path = {random_q()};
       VectorXd step = random_q() - c.path.back();
