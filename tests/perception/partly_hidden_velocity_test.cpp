@@ -1,10 +1,11 @@
 // What the obstacle tracker (avoidance::ObstacleTracker) makes of perception's centroids when the arm hides part of
 // an obstacle: the centroid is that of the visible voxels, so a still box whose visible part shrinks seems to move.
 // These cases measure the figures against closed forms (the mean of the visible voxel columns, the tracker's
-// exponential smoothing); an estimator that is not fooled must bring the still box's speed to zero and keep the
-// moving hand's.
+// exponential smoothing); an estimator that is not fooled must bring the still box's speed to zero, give the
+// emerging forearm its full speed and keep the moving hand's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -77,6 +78,30 @@ TEST(PartlyHiddenVelocity, AStillBoxWhoseVisiblePartShrinksSeemsToMoveAtHalfTheH
     EXPECT_NEAR(v[k].z(), 0.0, 1e-9);
     std::printf("still box, edge hiding it at %.2f m/s: frame %zu reports %.4f m/s (truth 0)\n",
                 kEdgeVoxelsPerFrame * kVoxel / kDt, k + 1, v[k].norm());
+  }
+}
+
+TEST(PartlyHiddenVelocity, AForearmComingOutFromBehindTheArmSeemsToMoveAtHalfItsSpeed) {
+  // A 30 x 8 cm forearm moving +x at 3 voxels a frame (0.9 m/s); the arm hides every column left of column 24, so
+  // only the part beyond it shows: its trailing end stays at the arm's edge while its leading end moves.
+  constexpr int kVoxelsPerFrame = 3;
+  constexpr int kEdge = 24;
+  std::vector<ObstacleSet> frames;
+  for (int f = 0; f < kFrames; ++f) {
+    const int shift = kVoxelsPerFrame * f;
+    frames.push_back(face(30, 8, shift, std::max(0, kEdge - shift), f * kDt));
+  }
+  // Closed form: the visible columns are [24, 3f + 30), their mean moves 1.5 voxels a frame.
+  const double true_speed = kVoxelsPerFrame * kVoxel / kDt;
+  const std::vector<double> expected =
+      smoothed(std::vector<double>(kFrames - 1, 0.5 * true_speed), avoidance::TrackerOptions{}.smoothing);
+  const std::vector<Eigen::Vector3d> v = track(frames);
+  ASSERT_EQ(v.size(), expected.size());
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    EXPECT_NEAR(v[k].x(), expected[k], 1e-9) << "frame " << k + 1;
+    EXPECT_NEAR(v[k].y(), 0.0, 1e-9);
+    std::printf("forearm at %.2f m/s coming out from behind the arm: frame %zu reports %.4f m/s\n", true_speed, k + 1,
+                v[k].norm());
   }
 }
 
