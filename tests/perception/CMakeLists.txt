@@ -1,9 +1,6 @@
 find_package(octomap REQUIRED)
 
-add_library(veer_perception_test_support STATIC support/synthetic_scene.cpp)
-target_include_directories(veer_perception_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(veer_perception_test_support PUBLIC veer::perception)
-veer_target_defaults(veer_perception_test_support)
+add_subdirectory(support)  # veer_perception_test_support
 
 veer_add_test(perception_test
   SOURCES
@@ -18,6 +15,7 @@ veer_add_test(perception_test
     lattice_hull_test.cpp
     obstacle_clusters_test.cpp
     obstacle_pipeline_test.cpp
+    partly_hidden_velocity_test.cpp
     shape_filter_test.cpp
     static_background_test.cpp
     voxel_clustering_test.cpp
@@ -26,8 +24,8 @@ veer_add_test(perception_test
     voxel_octree_test.cpp
     voxeliser_test.cpp
     workspace_view_test.cpp
-  # veer::io reads the real clouds (tests may use any layer).
-  DEPS veer::perception veer::io veer_perception_test_support octomap)
+  # veer::io reads the real clouds, veer::avoidance tracks obstacles across frames (tests may use any layer).
+  DEPS veer::perception veer::io veer::avoidance veer_perception_test_support octomap)
 # The exact lattice hull is internal (src/perception/lattice_hull.hpp); tested directly.
 target_include_directories(perception_test PRIVATE ${PROJECT_SOURCE_DIR}/src/perception)
 
