@@ -106,6 +106,14 @@ Decision keep_separation(Decision d, const SeparationLimit& limit) {
   return d;
 }
 
+// A stop that may last (`stopped`): off the static scene first if the arm rests inside it, else escalation when due.
+Decision past_the_stop(ControllerContext& c, ControllerMemory& m, const ControllerInput& in, double distance,
+                       Decision stopped) {
+  Decision off = step_off_static(c, m, in, std::move(stopped));
+  if (off.action == Action::kNewPath) return off;
+  return escalate(c, m, in, distance, std::move(off));
+}
+
 // The decision for one step, before the deadline is applied.
 Decision decide(ControllerContext& c, ControllerMemory& m, const ControllerInput& in) {
   Decision d;
@@ -150,9 +158,7 @@ Decision decide(ControllerContext& c, ControllerMemory& m, const ControllerInput
     // (a person holding still within the separation distance of the path ahead), escalate to another way.
     Evasion aside = evade(c, m, in, distance, std::move(d));
     if (aside.taken) return std::move(aside.decision);
-    Decision off = step_off_static(c, m, in, stop(std::move(aside.decision), Reason::kSeparation));
-    if (off.action == Action::kNewPath) return off;
-    return escalate(c, m, in, distance, std::move(off));
+    return past_the_stop(c, m, in, distance, stop(std::move(aside.decision), Reason::kSeparation));
   }
 
   // Too close: a protective stop (latched until the resume distance), unless stopping is what is unsafe.
@@ -180,9 +186,7 @@ Decision decide(ControllerContext& c, ControllerMemory& m, const ControllerInput
     // A dead end: step aside if an obstacle is coming, else escalate (escalation.cpp) when it is due.
     Evasion aside = evade(c, m, in, distance, std::move(d));
     if (aside.taken) return std::move(aside.decision);
-    Decision off = step_off_static(c, m, in, std::move(aside.decision));
-    if (off.action == Action::kNewPath) return off;
-    return escalate(c, m, in, distance, std::move(off));
+    return past_the_stop(c, m, in, distance, std::move(aside.decision));
   }
   return d;
 }

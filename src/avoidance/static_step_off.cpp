@@ -22,12 +22,11 @@ constexpr int kSamples = 8;
 // Static clearance (m) a step must reach: clear of the model by more than the plant's tracking error.
 constexpr double kOffBy = 0.004;
 
-// Static clearance grows along q -> target, and the clearance from where the obstacles are stays above the path
-// clearance (or what the arm has, when less).
+// Static clearance grows along q -> target from `static_here` (what q has), and the clearance from where the
+// obstacles are stays at or above `kept`.
 bool steps_off(const ControllerContext& c, const ObstacleQuery& where_they_are, const Eigen::VectorXd& q,
-               const Eigen::VectorXd& target) {
-  double previous = c.checker.static_clearance(q);
-  const double kept = std::min(where_they_are.dynamic_clearance(q), c.path_clearance());
+               const Eigen::VectorXd& target, double static_here, double kept) {
+  double previous = static_here;
   for (int k = 1; k <= kSamples; ++k) {
     const Eigen::VectorXd p = q + (static_cast<double>(k) / kSamples) * (target - q);
     const double clearance = c.checker.static_clearance(p);
@@ -40,14 +39,22 @@ bool steps_off(const ControllerContext& c, const ObstacleQuery& where_they_are, 
 }  // namespace
 
 Decision step_off_static(ControllerContext& c, ControllerMemory& m, const ControllerInput& in, Decision d) {
-  if (!at_rest(in) || !(c.checker.static_clearance(c.q) < kStaticSlack)) return d;
+  if (!at_rest(in)) return d;
+  const double static_here = c.checker.static_clearance(c.q);
+  if (!(static_here < kStaticSlack)) return d;
   const std::optional<planning::PathPosition> position = c.arm_position(in);
   if (!position) return d;
   const Eigen::VectorXd& q = c.q;
   const ObstacleQuery where_they_are = c.query(m.seen, 0.0, 0.0);
+  // What the step must keep from the obstacles: the path clearance, or what the arm has when less.
+  const double kept = std::min(where_they_are.dynamic_clearance(q), c.path_clearance());
   // One joint at a time; then the one joint that steps off most combined with each other joint's steps (where the
   // first alone would bring the arm closer to the obstacles, a second can keep it away).
-  std::vector<Eigen::VectorXd> candidates;
+  struct Candidate {
+    Eigen::VectorXd q;
+    double static_clearance;
+  };
+  std::vector<Candidate> candidates;
   int off_joint = -1;
   double off_most = -std::numeric_limits<double>::infinity();
   Eigen::VectorXd off_step = Eigen::VectorXd::Zero(q.size());
@@ -62,7 +69,7 @@ Decision step_off_static(ControllerContext& c, ControllerMemory& m, const Contro
           off_joint = j;
           off_step = delta;
         }
-        candidates.push_back(q + delta);
+        candidates.push_back({q + delta, clearance});
       }
     }
   }
@@ -72,19 +79,20 @@ Decision step_off_static(ControllerContext& c, ControllerMemory& m, const Contro
       for (double sign : {1.0, -1.0}) {
         Eigen::VectorXd candidate = q + off_step;
         candidate[k] += sign * step;
-        candidates.push_back(std::move(candidate));
+        const double clearance = c.checker.static_clearance(candidate);
+        candidates.push_back({std::move(candidate), clearance});
       }
     }
   }
   double best_clearance = kOffBy;
   Eigen::VectorXd best;
-  for (const Eigen::VectorXd& candidate : candidates) {
-    const std::span<const double> values(candidate.data(), static_cast<std::size_t>(candidate.size()));
+  for (const Candidate& candidate : candidates) {
+    const std::span<const double> values(candidate.q.data(), static_cast<std::size_t>(candidate.q.size()));
     if (!c.robot.chain.within_limits(values)) continue;
-    const double clearance = c.checker.static_clearance(candidate);
-    if (clearance > best_clearance && steps_off(c, where_they_are, q, candidate)) {
-      best_clearance = clearance;
-      best = candidate;
+    if (candidate.static_clearance > best_clearance &&
+        steps_off(c, where_they_are, q, candidate.q, static_here, kept)) {
+      best_clearance = candidate.static_clearance;
+      best = candidate.q;
     }
   }
   if (best.size() != q.size()) return d;

@@ -394,6 +394,14 @@ void expect_clear_of(const Fixture& f, const planning::JointPath& p, const test:
   EXPECT_FALSE(truth.collides) << "first contact at s=" << truth.first_s;
 }
 
+// Dense ground truth: the least clearance from `shape` along the joint path `waypoints` (one configuration twice
+// for a single one).
+double true_clearance(const Fixture& f, std::span<const VectorXd> waypoints, const geometry::PlacedShape& shape) {
+  return test::dense_truth(f.robot.chain, f.robot.collision, f.bound, waypoints, std::span(&shape, 1), 0.0, 5e-4,
+                           /*stop_at_first=*/false)
+      .min_clearance;
+}
+
 TEST(ControllerEscalation, ADeadEndOfTheLocalRePlanIsPassedByAWiderOne) {
   Fixture f;
   const test::VoxelBox cube = f.cube_at(0.6, 0.08);
@@ -478,12 +486,8 @@ TEST(ControllerEscalation, WithoutAnyRePlanTheArmRetreatsToMoreClearanceAndTries
                                                    std::span(&truth_shape, 1), 0.0, 5e-4, /*stop_at_first=*/false);
   const std::vector<VectorXd> at_start = {retreat.front(), retreat.front()};
   const std::vector<VectorXd> at_end = {retreat.back(), retreat.back()};
-  const double before = test::dense_truth(f.robot.chain, f.robot.collision, f.bound, at_start,
-                                          std::span(&truth_shape, 1), 0.0, 5e-4, false)
-                            .min_clearance;
-  const double after =
-      test::dense_truth(f.robot.chain, f.robot.collision, f.bound, at_end, std::span(&truth_shape, 1), 0.0, 5e-4, false)
-          .min_clearance;
+  const double before = true_clearance(f, at_start, truth_shape);
+  const double after = true_clearance(f, at_end, truth_shape);
   EXPECT_FALSE(along.collides);
   EXPECT_GT(along.min_clearance, before - 0.006) << "the arm had " << distance << " m (perceived)";
   EXPECT_GT(after, before + 0.01);
@@ -529,12 +533,8 @@ TEST(ControllerEscalation, AnArmAtRestInsideTheStaticSceneStepsOffItFirst) {
   // Ground truth along the step: the cube stays at least as far as the path clearance (or as it was).
   const geometry::PlacedShape cube_shape = cube.shape(kResolution);
   const std::vector<VectorXd> at_start = {q, q};
-  const double before = test::dense_truth(f.robot.chain, f.robot.collision, f.bound, at_start,
-                                          std::span(&cube_shape, 1), 0.0, 5e-4, false)
-                            .min_clearance;
-  const double along =
-      test::dense_truth(f.robot.chain, f.robot.collision, f.bound, step, std::span(&cube_shape, 1), 0.0, 5e-4, false)
-          .min_clearance;
+  const double before = true_clearance(f, at_start, cube_shape);
+  const double along = true_clearance(f, step, cube_shape);
   EXPECT_GT(along, std::min(before, c.config().safe_distance_m) - 0.006);
 
   // The same dead end with the arm clear of the plate (1 cm lower): no step off, escalation as usual.
