@@ -16,4 +16,5 @@ veer_add_layer(avoidance
     global_replan.cpp
     escalation.cpp
     static_step_off.cpp
+    momentum_start.cpp
   PUBLIC_DEPS veer::collision veer::planning veer::perception veer::robot veer::geometry)

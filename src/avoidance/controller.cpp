@@ -96,6 +96,25 @@ const collision::MonitorResult& measure_closest(ControllerContext& c, const Cont
   return r;
 }
 
+// Speed and separation monitoring would let the arm start on `waypoints` (from c.q): the check the next step makes
+// of the path, made before it is issued. Inside what monitoring lets the arm close in to, a path that starts by
+// closing in (by however little) would only stop the arm again, and a stop that repeats is one that lasts.
+bool monitoring_lets_it_start(ControllerContext& c, const ControllerMemory& m, const ControllerInput& in,
+                              const std::vector<Eigen::VectorXd>& waypoints) {
+  if (!c.config.ssm || m.seen == nullptr || waypoints.size() < 2) return true;
+  collision::MeasureRequest request;
+  request.obstacle_margin_m = c.config.obstacle_margin_m;
+  const collision::MonitorResult& closest = c.monitor.measure(in.q, request);
+  if (closest.status != collision::MonitorStatus::kOk)
+    return true;  // nothing to keep apart from: the path's own checks
+  const planning::JointPath path(waypoints);
+  ControllerInput on_path = in;
+  on_path.path = &path;
+  on_path.path_s = 0.0;
+  on_path.nominal_path_speed = std::numeric_limits<double>::quiet_NaN();  // the fastest it may go
+  return separation_limit(c, m, on_path, closest).factor > 0.0;
+}
+
 // A follow or slow-down decision within what speed and separation monitoring allows on the path being executed.
 Decision keep_separation(Decision d, const SeparationLimit& limit) {
   if (d.action == Action::kNewPath || d.action == Action::kStop || !(limit.factor < d.speed_factor)) return d;
@@ -225,6 +244,14 @@ ObstacleQuery ControllerContext::query(const perception::ObstacleSet* obstacles,
   return checker.query(r);
 }
 
+int evasion_target_index(const ControllerMemory& m, const planning::JointPath& path) {
+  if (m.evasion_target.size() == 0) return -1;
+  for (int k = 1; k < std::min(4, path.waypoint_count()); ++k) {
+    if (path.waypoint(k) == m.evasion_target) return k;
+  }
+  return -1;
+}
+
 std::optional<planning::PathPosition> ControllerContext::arm_position(const ControllerInput& in) const {
   return std::isnan(in.path_s) ? in.path->find_closest_position(q) : in.path->find_position_at(in.path_s);
 }
@@ -238,7 +265,14 @@ Decision stop(Decision d, Reason reason) {
   return d;
 }
 
-Decision issue(ControllerMemory& memory, Decision d, std::vector<Eigen::VectorXd> waypoints, Reason reason) {
+Decision issue(ControllerContext& c, const ControllerInput& in, ControllerMemory& memory, Decision d,
+               std::vector<Eigen::VectorXd> waypoints, Reason reason, const ObstacleQuery* join) {
+  waypoints = start_from_momentum(c, in, std::move(waypoints), join);
+  if (!monitoring_lets_it_start(c, memory, in, waypoints)) return stop(std::move(d), Reason::kSeparation);
+  return issue_as_planned(memory, std::move(d), std::move(waypoints), reason);
+}
+
+Decision issue_as_planned(ControllerMemory& memory, Decision d, std::vector<Eigen::VectorXd> waypoints, Reason reason) {
   memory.issued = waypoints;
   d.path.emplace(std::move(waypoints));
   d.action = Action::kNewPath;

@@ -29,6 +29,8 @@ namespace veer::avoidance::detail {
 // The path ahead must keep at least the clearance the arm has now minus this slack (m), so that the check
 // does not flag the arm's own configuration when it is already inside the safe distance.
 constexpr double kClearanceSlack = 0.005;
+// The same slack (m) where speed and separation monitoring allows no approach at all.
+constexpr double kHoldSlack = 0.0005;
 // A path is abandoned only when it comes this much (m) closer than a re-plan must keep: hysteresis, so that a
 // fresh local path that runs along its required clearance is not re-planned on the next frame's noise.
 constexpr double kCheckHysteresis = 0.01;
@@ -170,8 +172,26 @@ inline bool at_rest(const ControllerInput& in) {
 
 /// Turns `d` into a protective stop for `reason` (what it measured stays).
 Decision stop(Decision d, Reason reason);
-/// `d` switching to the new path `waypoints` for `reason`; remembers the waypoints as issued.
-Decision issue(ControllerMemory& memory, Decision d, std::vector<Eigen::VectorXd> waypoints, Reason reason);
+/// `d` switching to the new path `waypoints` (from c.q) for `reason`, started from the arm's momentum
+/// (start_from_momentum(), `join` checks its join); remembers the waypoints as issued. A path speed and separation
+/// monitoring would not let the arm start on is not issued: a separation stop instead.
+Decision issue(ControllerContext& c, const ControllerInput& in, ControllerMemory& memory, Decision d,
+               std::vector<Eigen::VectorXd> waypoints, Reason reason, const ObstacleQuery* join);
+/// `d` switching to the new path `waypoints` as they are: the arm drifts off them while it sheds the velocity
+/// their first direction does not carry (a step aside, whose forecast models that drift).
+Decision issue_as_planned(ControllerMemory& memory, Decision d, std::vector<Eigen::VectorXd> waypoints, Reason reason);
+/// Where the arm comes to rest braking along a straight line in the direction of `qdot` at the controller's
+/// deceleration (with a margin); none at rest or when that line leaves the joint limits (momentum_start.cpp).
+std::optional<Eigen::VectorXd> braking_line_end(const ControllerContext& c, const Eigen::VectorXd& q,
+                                                const Eigen::VectorXd& qdot);
+/// `waypoints` (from the arm's configuration) as the arm can follow them from its velocity: unchanged when the
+/// velocity their first direction does not carry moves the arm less than a tolerance off them, else first along
+/// the braking line, then on to waypoints[1] when `join` (may be null) proves that motion clear, else back along
+/// the line to waypoints[0] and on.
+std::vector<Eigen::VectorXd> start_from_momentum(const ControllerContext& c, const ControllerInput& in,
+                                                 std::vector<Eigen::VectorXd> waypoints, const ObstacleQuery* join);
+/// The index of the last step aside's target among the first waypoints of `path` (-1: not there).
+int evasion_target_index(const ControllerMemory& m, const planning::JointPath& path);
 
 /// Stage 2 and 3: checks the rest of the executed path and, when it predicts a collision, finds the local goal
 /// and re-plans to it (path_ahead.cpp).

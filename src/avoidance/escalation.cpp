@@ -120,7 +120,7 @@ Decision retreat(ControllerContext& c, ControllerMemory& m, const ControllerInpu
   e.retreat_target = target;
   std::vector<Eigen::VectorXd> waypoints = {q, target};
   ++e.retreats;
-  d = issue(m, std::move(d), std::move(waypoints), Reason::kReplanned);
+  d = issue(c, in, m, std::move(d), std::move(waypoints), Reason::kReplanned, nullptr);
   d.escalated = true;
   return d;
 }
@@ -131,7 +131,7 @@ enum class TakeUp { kNotDue, kIssued, kNoWay, kStale };
 // A global re-plan under way: taken up when due (a fixed number of steps after the request out of real time, as
 // soon as it is ready in real time), checked against the newest frame and issued into `d`. Stale when the arm is no
 // longer where it started.
-TakeUp take_up(ControllerContext& c, ControllerMemory& m, double distance, Decision& d) {
+TakeUp take_up(ControllerContext& c, ControllerMemory& m, const ControllerInput& in, double distance, Decision& d) {
   EscalationMemory& e = m.escalation;
   const bool due = c.config.real_time ? e.job->ready() : e.steps - e.job_step >= take_up_steps(c.config);
   if (!due) return TakeUp::kNotDue;
@@ -143,8 +143,9 @@ TakeUp take_up(ControllerContext& c, ControllerMemory& m, double distance, Decis
   std::vector<Eigen::VectorXd> waypoints = plan.path->waypoints();
   waypoints.front() = c.q;
   if (!path_free(c, m, waypoints, required_clearance(c, distance))) return TakeUp::kNoWay;
+  d = issue(c, in, m, std::move(d), std::move(waypoints), Reason::kReplanned, nullptr);
+  if (d.action != Action::kNewPath) return TakeUp::kNoWay;  // one monitoring would stop the arm on
   e.retreats = 0;
-  d = issue(m, std::move(d), std::move(waypoints), Reason::kReplanned);
   return TakeUp::kIssued;
 }
 
@@ -156,7 +157,7 @@ Decision escalate(ControllerContext& c, ControllerMemory& m, const ControllerInp
   if (!config.enabled || !stopped_by_obstacle(d)) return d;
   if (std::isnan(e.stopped_since_s)) e.stopped_since_s = in.t_s;
   if (e.job) {
-    const TakeUp taken = take_up(c, m, distance, d);
+    const TakeUp taken = take_up(c, m, in, distance, d);
     if (taken == TakeUp::kNotDue || taken == TakeUp::kIssued) return d;
     if (taken == TakeUp::kNoWay) {
       // The global re-plan found no way: retreat, and the next round of stages after `after`.
@@ -200,7 +201,7 @@ Decision after_retreat(ControllerContext& c, ControllerMemory& m, const Controll
   // At rest at the retreat's end: hold, and re-plan globally to the goal from here.
   d = stop(std::move(d), Reason::kNoLocalPath);
   if (e.job) {
-    const TakeUp taken = take_up(c, m, distance, d);
+    const TakeUp taken = take_up(c, m, in, distance, d);
     if (taken == TakeUp::kIssued) e.retreat_goal.resize(0);
     if (taken != TakeUp::kNoWay) return d;
     e.next_attempt_s = in.t_s + c.config.escalation.after_s;

@@ -73,9 +73,9 @@ Evasion evade(ControllerContext& c, ControllerMemory& m, const ControllerInput& 
   if (!c.config.evade) return {false, std::move(d)};
   const Eigen::VectorXd& q = c.q;
   const planning::JointPath& path = *in.path;
-  const bool under_way = m.evasion_target.size() == q.size() && path.waypoint_count() >= 2 &&
-                         path.waypoint(1) == m.evasion_target &&
-                         (std::isnan(in.path_s) || in.path_s < path.arc_length_at_waypoint(1));
+  const int target_index = evasion_target_index(m, path);
+  const bool under_way =
+      target_index > 0 && (std::isnan(in.path_s) || in.path_s < path.arc_length_at_waypoint(target_index));
   const double kept = kept_clearance(c, distance);
   const auto keep_going = [&d]() {
     d.action = Action::kFollow;
@@ -156,7 +156,7 @@ Evasion evade(ControllerContext& c, ControllerMemory& m, const ControllerInput& 
     waypoints.insert(waypoints.end(), rest.waypoints().begin() + 1, rest.waypoints().end());
   }
   m.evasion_target = target;
-  d = issue(m, std::move(d), std::move(waypoints), Reason::kEvading);
+  d = issue_as_planned(m, std::move(d), std::move(waypoints), Reason::kEvading);
   d.path_speed_scale = c.config.evade_speed_scale;
   return {true, std::move(d)};
 }

@@ -38,7 +38,11 @@ ReplanScope ReplanScope::widened_by(const ControllerConfig& config) {
 }
 
 double required_clearance(const ControllerContext& c, double distance) {
-  return std::clamp(distance - kClearanceSlack, c.config.stop_distance_m, c.path_clearance());
+  // Inside what speed and separation monitoring lets the arm close in to, any approach stops it: a new path there
+  // must not close in (beyond a sub-millimetre slack for the clearance's own noise), or it is one the arm cannot
+  // follow and the stop it ends in lasts.
+  const double slack = c.config.ssm && distance < c.followable_clearance() ? kHoldSlack : kClearanceSlack;
+  return std::clamp(distance - slack, c.config.stop_distance_m, c.path_clearance());
 }
 
 collision::PathCheckOptions path_check_options(const ControllerContext& c, const ControllerMemory& m, double required) {
@@ -109,7 +113,7 @@ Decision replan(ControllerContext& c, ControllerMemory& m, const ControllerInput
     const planning::JointPath rest = path.sub_path(goal.position);
     waypoints.insert(waypoints.end(), rest.waypoints().begin() + 1, rest.waypoints().end());
     waypoints.front() = q;  // exactly the arm's configuration
-    d = issue(m, std::move(d), std::move(waypoints), Reason::kReplanned);
+    d = issue(c, in, m, std::move(d), std::move(waypoints), Reason::kReplanned, &local);
   }
   d.times.replan_s += c.elapsed_since(t_plan);
   if (scope.widened) return spliced ? d : stop(std::move(d), Reason::kNoLocalPath);

@@ -42,14 +42,14 @@ Decision rejoin(ControllerContext& c, ControllerMemory& m, const ControllerInput
   }
   d.times.replan_s += c.elapsed_since(t_rejoin);
   // Back from a step aside (its target reached): the rest of the way at the task's speed, not at the step's.
-  const bool back_from_step_aside =
-      m.evasion_target.size() == c.q.size() && path.waypoint(1) == m.evasion_target && here->segment >= 1;
+  const int target_index = evasion_target_index(m, path);
+  const bool back_from_step_aside = target_index > 0 && here->segment >= target_index;
   if (target < 0 && back_from_step_aside) target = next;
   if (target < 0) return d;
   std::vector<Eigen::VectorXd> waypoints = {c.q};
   waypoints.insert(waypoints.end(), path.waypoints().begin() + target, path.waypoints().end());
   m.evasion_target.resize(0);
-  return issue(m, std::move(d), std::move(waypoints), Reason::kReplanned);
+  return issue(c, in, m, std::move(d), std::move(waypoints), Reason::kReplanned, &free_way);
 }
 
 }  // namespace veer::avoidance::detail

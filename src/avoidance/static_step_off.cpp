@@ -100,7 +100,7 @@ Decision step_off_static(ControllerContext& c, ControllerMemory& m, const Contro
   std::vector<Eigen::VectorXd> waypoints = {q, best};
   const planning::JointPath rest = in.path->sub_path(*position);
   waypoints.insert(waypoints.end(), rest.waypoints().begin(), rest.waypoints().end());
-  d = issue(m, std::move(d), std::move(waypoints), Reason::kReplanned);
+  d = issue(c, in, m, std::move(d), std::move(waypoints), Reason::kReplanned, nullptr);
   d.escalated = true;
   return d;
 }

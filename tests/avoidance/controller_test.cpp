@@ -16,6 +16,7 @@
 #include "veer/avoidance/obstacle_checker.hpp"
 #include "veer/avoidance/static_obstacles.hpp"
 #include "veer/error.hpp"
+#include "veer/planning/time_parameterization.hpp"
 #include "veer/robot/baxter.hpp"
 #include "veer/robot/motion_bound.hpp"
 
@@ -197,6 +198,50 @@ TEST(Controller, BlockedPathIsReplannedAroundTheObstacleAndRejoinsTheGlobalPath)
   const Decision next = step_at(c, p, 0.0, &set);
   EXPECT_NE(next.action, Action::kStop) << to_string(next.reason);
   EXPECT_NE(next.action, Action::kNewPath);
+}
+
+// A re-plan issued while the arm moves fast across its new direction: the arm cannot shed that velocity at once, so
+// the path first brakes along it (a line the arm follows exactly, as a stop would) and goes on from there; the same
+// re-plan from a slow arm keeps the planned start.
+TEST(Controller, ARePlanAtSpeedFirstBrakesAlongTheArmsVelocity) {
+  Fixture f;
+  const test::VoxelBox cube = f.cube_at(0.6, 0.08);
+  const auto set = test::make_obstacles(std::span(&cube, 1), kResolution);
+  const ControllerConfig config = test_config();
+  const auto replan_with = [&](const VectorXd& qdot) {
+    Controller c(f.robot, {}, config);
+    Step st(f.path, 0.3, &set);
+    st.qdot = qdot;
+    return c.step(st.input);
+  };
+  VectorXd fast = VectorXd::Zero(7);
+  fast[1] = -0.8;  // the shoulder pitching up, across the sweep (rad/s)
+  fast[3] = 0.6;
+  const Decision d = replan_with(fast);
+  ASSERT_EQ(d.action, Action::kNewPath) << to_string(d.reason);
+  ASSERT_GE(d.path->waypoint_count(), 3);
+  const planning::JointPath& p = *d.path;
+  EXPECT_EQ(p.front(), f.path.at(0.3));
+  const VectorXd line = p.waypoint(1) - p.waypoint(0);
+  EXPECT_GT(line.normalized().dot(fast.normalized()), 1.0 - 1e-12) << "the first segment is the arm's own direction";
+  // Long enough to brake on at the controller's deceleration along that line (the slowest-braking joint's share).
+  const double deceleration = config.braking_deceleration / fast.normalized().cwiseAbs().maxCoeff();
+  EXPECT_GE(line.norm(), fast.squaredNorm() / (2.0 * deceleration));
+  EXPECT_LT(line.norm(), 1.1 * fast.squaredNorm() / (2.0 * deceleration));
+  // The arm can be given the path at its speed: a parameterisation that starts with the whole velocity exists.
+  planning::JointMotionLimits limits{VectorXd::Constant(7, 10.0), VectorXd::Constant(7, config.braking_deceleration)};
+  EXPECT_NO_THROW(planning::TimeParameterization(p, limits, 1.0, 0.0, {0.0, fast.norm()}));
+  // Past the braking line the path is clear of the cube (dense ground truth).
+  const std::vector<VectorXd> after(p.waypoints().begin() + 1, p.waypoints().end());
+  const geometry::PlacedShape cube_shape = cube.shape(kResolution);
+  EXPECT_FALSE(test::dense_truth(f.robot.chain, f.robot.collision, f.bound, after, std::span(&cube_shape, 1), 0.0, 5e-4)
+                   .collides);
+
+  // Slow (a velocity shed within a few millimetres of joint motion): the path starts as planned.
+  const Decision slow = replan_with(0.05 * fast);
+  ASSERT_EQ(slow.action, Action::kNewPath) << to_string(slow.reason);
+  const VectorXd first = slow.path->waypoint(1) - slow.path->waypoint(0);
+  EXPECT_LT(first.normalized().dot(fast.normalized()), 0.99) << "no braking line for a slow arm";
 }
 
 TEST(Controller, ReplannedPathKeepsClearOfTheStaticScene) {
@@ -753,19 +798,27 @@ TEST(SeparationMonitoring, AStillObstacleThatHoldsTheArmInASeparationStopIsEscal
   }
   ASSERT_TRUE(o.has_value()) << "no placement gives a separation stop";
   Controller c(f.robot, {}, config);
-  bool escalated = false;
+  double escalated_at = -1.0;
+  std::optional<planning::JointPath> issued;
   double t = 0.0;
-  for (; t < config.escalation.after_s + 0.5 && !escalated; t += config.control_period_s) {
+  for (; t < config.escalation.after_s + 3.0 && !issued; t += config.control_period_s) {
     o->first.timestamp_s = t;
     const Decision d = step_at(c, f.path, s, &o->first, t);
-    if (!d.escalated) {
+    if (d.escalated && escalated_at < 0.0) escalated_at = t;
+    if (escalated_at < 0.0) {
       EXPECT_EQ(d.reason, Reason::kSeparation) << "t " << t;
       EXPECT_EQ(d.action, Action::kStop) << "t " << t;
     }
-    escalated = d.escalated;
+    if (d.action == Action::kNewPath) issued = *d.path;
   }
-  EXPECT_TRUE(escalated);
-  EXPECT_GE(t, config.escalation.after_s) << "not before escalation.after";
+  ASSERT_GE(escalated_at, 0.0) << "never escalated";
+  EXPECT_GE(escalated_at, config.escalation.after_s) << "not before escalation.after";
+  // What escalation issues inside the separation monitoring needs is a path monitoring lets the arm start on: it
+  // does not close in on the obstacle (else the next step stops the arm again, for good).
+  ASSERT_TRUE(issued.has_value()) << "escalation issued no path";
+  o->first.timestamp_s = t;
+  const Decision next = step_at(c, *issued, 0.0, &o->first, t);
+  EXPECT_FALSE(next.action == Action::kStop && next.reason == Reason::kSeparation);
 }
 
 TEST(SeparationMonitoring, AnObstacleOfUnknownSpeedCountsAsAPersonWalking) {

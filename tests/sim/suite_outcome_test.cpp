@@ -36,10 +36,15 @@ const std::map<std::string, std::string> kGoalNotReachedYet = {};
 // so that the day it no longer does this list must shrink; every other scenario must keep off it.
 const std::map<std::string, std::string> kTouchesTheStaticSceneYet = {
     {"noisy_camera.yaml",
-     "a step aside from a forearm forecast to hit the arm wherever it stops is taken at speed towards the table; the "
-     "plant's momentum, braked on a later stop, carries the arm 9 mm into it"},
-    {"sweep_right.yaml", "the same: the only step away from the forearm swung at the arm grazes the table by 0.5 mm"},
+     "a step aside from a forearm forecast to hit the arm wherever it stops is taken at full speed towards the "
+     "table; abandoned near its end (no step is forecast clear), the stop from that speed ends 1.4 mm into the "
+     "table"},
 };
+
+// How far (rad, any joint) the arm may lag or overshoot the path it was given: new paths start from the arm's
+// momentum, so the paths the controller checked are the ones the arm follows, up to the servo's lag and the stops'
+// own braking (the old rule, which dropped the velocity a new path did not carry, let the arm run 0.32 rad off).
+constexpr double kMaxTrackingError = 0.2;
 
 class SuiteOutcome : public testing::TestWithParam<std::string> {};
 
@@ -69,6 +74,7 @@ TEST_P(SuiteOutcome, AvoidanceKeepsItsPromiseByGroundTruth) {
   EXPECT_LE(r.max_joint_acceleration_rad_s2, limits.max_acceleration.maxCoeff() + 1e-9) << file;
   EXPECT_LE(r.max_joint_jerk_rad_s3, limits.max_jerk.maxCoeff() + 1e-9) << file;
   EXPECT_EQ(r.rejected_decisions, 0) << file << ": the controller issued a path the arm could not take";
+  EXPECT_LE(r.max_tracking_error_rad, kMaxTrackingError) << file << ": the arm ran off the paths it was given";
 }
 
 std::string test_name(const testing::TestParamInfo<std::string>& info) {
