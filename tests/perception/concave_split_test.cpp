@@ -184,13 +184,15 @@ TEST(ConcaveSplit, RandomBlobsKeepEveryVoxelInExactlyOnePart) {
   }
 }
 
+// A cloud of the voxels' centres, half a metre up.
+PointCloud cloud_of(const std::vector<VoxelKey>& keys) {
+  PointCloud cloud;
+  for (const VoxelKey& k : keys)
+    cloud.points.push_back((voxel_centre(k, kRes) + Eigen::Vector3d(0, 0, 0.5)).cast<float>());
+  return cloud;
+}
+
 TEST(ConcaveSplit, ThePipelineSplitsAVShapedCloudAndNotABar) {
-  auto cloud_of = [](const std::vector<VoxelKey>& keys) {
-    PointCloud cloud;
-    for (const VoxelKey& k : keys)
-      cloud.points.push_back((voxel_centre(k, kRes) + Eigen::Vector3d(0, 0, 0.5)).cast<float>());
-    return cloud;
-  };
   for (double gap : {0.12, std::numeric_limits<double>::infinity()}) {
     PipelineParams params;
     params.max_hull_gap_m = gap;
@@ -216,6 +218,19 @@ TEST(ConcaveSplit, ThePipelineSplitsAVShapedCloudAndNotABar) {
               FrameStatus::kOk);
     EXPECT_EQ(bar.obstacles.size(), 1u);
   }
+}
+
+// With the default settings, an L whose hull would overstate it by more than a safe distance (its legs 0.36 m long:
+// the hull's far edge passes 0.14 m from the nearest voxel) is split; a shorter one (0.2 m legs, 0.06 m) is not.
+TEST(ConcaveSplit, TheDefaultGapSplitsAnLWhoseHullWouldAddMoreThanASafeDistance) {
+  const PipelineParams params;
+  ObstaclePipeline pipeline(params);
+  ObstacleSet set;
+  ASSERT_EQ(pipeline.process(cloud_of(v_shape(18)), Eigen::Isometry3d::Identity(), {}, 0.0, set), FrameStatus::kOk);
+  EXPECT_EQ(set.counts.split_clusters, 1) << "default max_hull_gap_m " << params.max_hull_gap_m;
+  ObstacleSet small;
+  ASSERT_EQ(pipeline.process(cloud_of(v_shape(10)), Eigen::Isometry3d::Identity(), {}, 1.0, small), FrameStatus::kOk);
+  EXPECT_EQ(small.counts.split_clusters, 0);
 }
 
 TEST(ConcaveSplit, BadSettingsAreRefused) {
