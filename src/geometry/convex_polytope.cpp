@@ -166,14 +166,15 @@ void ConvexPolytope::build_triangle_fans() {
   for (std::size_t i = 0; i < vertices_.size(); ++i) fan_offsets_[i + 1] += fan_offsets_[i];
   fans_.resize(fan_offsets_.back());
   std::vector<int> fill(fan_offsets_.begin(), fan_offsets_.end() - 1);
-  normals_.clear();
-  normals_.reserve(triangles_.size());
+  planes_.clear();
+  planes_.reserve(triangles_.size());
   for (std::size_t j = 0; j < triangles_.size(); ++j) {
     const auto& t = triangles_[j];
     for (int k = 0; k < 3; ++k) fans_[fill[t[k]]++] = static_cast<int>(j);
     const Eigen::Vector3d n = (vertices_[t[1]] - vertices_[t[0]]).cross(vertices_[t[2]] - vertices_[t[0]]);
     const double length = n.norm();
-    normals_.push_back(length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero());
+    const Eigen::Vector3d unit = length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
+    planes_.push_back({unit, unit.dot(vertices_[t[0]])});
   }
 }
 
@@ -203,7 +204,7 @@ ConvexPolytope::Feature ConvexPolytope::nearest_feature(const Eigen::Vector3d& p
   int face = -1;
   double in_front = 0.0;
   for (int f = fan_offsets_[current]; f < fan_offsets_[current + 1]; ++f) {
-    const double s = offset.dot(normals_[fans_[f]]);
+    const double s = offset.dot(planes_[fans_[f]].normal);
     if (s > in_front) in_front = s, face = fans_[f];
   }
   if (face < 0) return feature;

@@ -439,6 +439,42 @@ TEST(Distance, HullVertexInsideACylinderEndLeavesThroughTheEndDisc) {
   }
 }
 
+TEST(Distance, CylinderRimInAHullFaceLeavesThroughTheFace) {
+  // A tilted cylinder whose lowest rim point dips `delta` below the top face of a wide slab, far
+  // from the slab's edges: locally the slab is a half-space, so the depth is delta (closed form)
+  // along the face normal. The face exit proves it with one support call (no EPA).
+  constexpr unsigned kSeed = 33;
+  std::mt19937 rng(kSeed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Cylinder arm{0.06, 0.35};
+  std::vector<Vector3d> corners;
+  for (int k = 0; k < 8; ++k) corners.emplace_back(k & 1 ? 0.4 : -0.4, k & 2 ? 0.4 : -0.4, k & 4 ? 0.0 : -0.1);
+  const ConvexPolytope slab = perception::convex_hull(corners);
+  int by_face = 0;
+  for (int k = 0; k < 40; ++k) {
+    const Isometry3d X_W = test::random_pose(rng, 0.3);  // a common motion of both shapes
+    const double delta = 1e-4 + 0.005 * u(rng);
+    const double tilt = 0.35 + 0.9 * u(rng);  // 20-72 degrees from the slab normal
+    const double heading = 2.0 * std::numbers::pi * u(rng);
+    Isometry3d X_SC = Isometry3d::Identity();  // the cylinder in the slab's frame
+    X_SC.linear() =
+        (Eigen::AngleAxisd(heading, Vector3d::UnitZ()) * Eigen::AngleAxisd(tilt, Vector3d::UnitX())).toRotationMatrix();
+    // Lowest point of the lower rim: the centre less half the length along the axis and the radius
+    // along the rim's steepest descent, i.e. cos(tilt) * h + sin(tilt) * r below the centre.
+    const double drop = 0.5 * arm.length * std::cos(tilt) + arm.radius * std::sin(tilt);
+    X_SC.translation() = Vector3d(0.1 * u(rng) - 0.05, 0.1 * u(rng) - 0.05, drop - delta);
+    const DistanceResult r = query(arm, X_W * X_SC, slab, X_W);
+    EXPECT_EQ(r.status, DistanceStatus::kPenetrating) << "seed " << kSeed << " case " << k;
+    EXPECT_NEAR(r.distance, -delta, 1e-9) << "seed " << kSeed << " case " << k;
+    EXPECT_LE(r.upper_bound - r.lower_bound, 1e-9) << "seed " << kSeed << " case " << k;
+    // The slab leaves downwards (B moves along the normal), away from the arm.
+    EXPECT_NEAR(r.normal_W.dot(X_W.linear() * -Vector3d::UnitZ()), 1.0, 1e-9) << "seed " << kSeed << " case " << k;
+    expect_consistent(r);
+    by_face += r.penetration_iterations == 1 ? 1 : 0;
+  }
+  EXPECT_GE(by_face, 30) << "seed " << kSeed;
+}
+
 TEST(Distance, CylinderHullPenetrationMatchesDirectionSearch) {
   // Penetrating a cylinder and a hull of random points on the forearm ellipsoid: the depth against
   // a search over the directions where the touching features put it (test::cylinder_polytope_depth),

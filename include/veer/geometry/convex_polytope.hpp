@@ -37,6 +37,15 @@ class ConvexPolytope {
   }
   [[nodiscard]] int vertex_count() const { return static_cast<int>(vertices_.size()); }
 
+  /// The plane of a triangle: unit outward normal and offset (normal · its vertices), both local
+  /// frame; a zero normal and offset for a degenerate triangle.
+  struct FacePlane {
+    Eigen::Vector3d normal;
+    double offset;
+  };
+  /// One plane per triangle, in the order of `triangles()`.
+  [[nodiscard]] std::span<const FacePlane> face_planes() const { return planes_; }
+
   /// Farthest vertex (local frame) in direction `d`, by a full scan.
   [[nodiscard]] Eigen::Vector3d support(const Eigen::Vector3d& d) const;
   /// Index of the farthest vertex in direction `d`, by a full scan (ties: lowest index).
@@ -165,7 +174,7 @@ class ConvexPolytope {
   int start_cells_{1};            // per cube-face side, see start_vertex()
   std::vector<int> fan_offsets_;  // CSR: triangles around vertex i are fans_[fan_offsets_[i] .. fan_offsets_[i+1])
   std::vector<int> fans_;
-  std::vector<Eigen::Vector3d> normals_;  // unit outward normal of each triangle (zero if degenerate)
+  std::vector<FacePlane> planes_;  // one per triangle, see face_planes()
   std::vector<int> seeds_;
   std::vector<int> start_table_;
   Eigen::Vector3d centroid_{Eigen::Vector3d::Zero()};

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "veer/geometry/detail/cylinder_step.hpp"
+#include "veer/geometry/detail/face_exit.hpp"
 #include "veer/geometry/detail/gjk_simplex.hpp"
 #include "veer/geometry/detail/gjk_start.hpp"
 #include "veer/geometry/detail/lateral_exit.hpp"
@@ -87,7 +88,7 @@ template <SupportMap A, SupportMap B>
   detail::CylinderStepMemo cylinder_memo;
   const bool warm = cache.count >= 1 && cache.count <= 4;
   bool walked = false;          // a cold start's walk or cylinder step moved the simplex (the hint is on its feature)
-  bool lateral_failed = false;  // the lateral exit was tried before GJK iterated, and did not apply
+  bool lateral_failed = false;  // the lateral and face exits were tried before GJK iterated, and did not apply
   if (warm) {
     // Warm start: the stored support pairs are still points of the shapes, so their differences
     // are points of A ⊖ B at the new poses and the reduced simplex is a valid upper bound.
@@ -113,12 +114,14 @@ template <SupportMap A, SupportMap B>
     const bool start_inside = detail::point_of_b_inside_a(a, s);
     walked = detail::walk_first_point(a, b, md, abs_tol, hint_a, hint_b, s, sol, cylinder_memo);
     // A point of B inside A's core proves that the cores overlap before GJK iterates. Where B then
-    // leaves A sideways, the lateral exit proves the depth at once, and GJK's iterations towards a
-    // tetrahedron around the origin (which only EPA needs) are saved.
+    // leaves A sideways (or A leaves a small polytope B through a face), the lateral (face) exit
+    // proves the depth at once, and GJK's iterations towards a tetrahedron around the origin (which
+    // only EPA needs) are saved.
     if (start_inside || detail::point_of_b_inside_a(a, s)) {
       lateral_failed = true;  // unless it returns at once
       detail::PenetrationResult pen;
-      if (detail::lateral_exit(a, b, md, abs_tol, hint_a, hint_b, pen)) {
+      if (detail::lateral_exit(a, b, md, abs_tol, hint_a, hint_b, pen) ||
+          detail::face_exit(a, b, md, abs_tol, hint_a, hint_b, pen)) {
         detail::store(s, hint_a, hint_b, cache);
         return detail::penetrating_result(pen, a.margin(), b.margin(), abs_tol, X_WA, 0);
       }
@@ -191,7 +194,8 @@ template <SupportMap A, SupportMap B>
     for (int k = 0; k < s.n; ++k) start[k] = {s.w[k], s.a[k], s.b[k]};
     detail::store(s, hint_a, hint_b, cache);
     detail::PenetrationResult pen;
-    if (lateral_failed || !detail::lateral_exit(a, b, md, abs_tol, hint_a, hint_b, pen)) {
+    if (lateral_failed || !(detail::lateral_exit(a, b, md, abs_tol, hint_a, hint_b, pen) ||
+                            detail::face_exit(a, b, md, abs_tol, hint_a, hint_b, pen))) {
       pen = detail::penetration(md, start, s.n, abs_tol, hint_a, hint_b);
     }
     cache.hint_a = hint_a;
