@@ -15,8 +15,8 @@
 namespace veer::sim {
 namespace {
 
-// Half the Kinect V2's resolution keeps a run near a second; the box stops the local re-plan at it (at a quarter,
-// the coarser hull lets the local re-plan through alone).
+// The box stops the local re-plan at the Kinect V2's resolution (at half or a quarter, the coarser hull lets the
+// local re-plan through alone).
 RunOptions resolution(int width, int height) {
   RunOptions o;
   o.camera_width = width;
@@ -35,7 +35,7 @@ Scenario scenario(const std::string& file, const std::string& controller_block =
   return io::parse_scenario(text.str() + controller_block, path.string(), path.parent_path());
 }
 
-Report run(const Scenario& s) { return run_closed_loop(s, *find_policy("avoid"), resolution(256, 212)).report; }
+Report run(const Scenario& s) { return run_closed_loop(s, *find_policy("avoid"), resolution(512, 424)).report; }
 // A quarter of the resolution, where the box does not matter.
 Report quick_run(const Scenario& s) { return run_closed_loop(s, *find_policy("avoid"), resolution(128, 106)).report; }
 
