@@ -15,6 +15,9 @@ endif()
 option(VEER_BUILD_PYTHON "Build the Python module veer (python/, needs pybind11 and Python 3 headers)" ${veer_python_default})
 option(VEER_WITH_PCL "Build the PCL baseline into the perception benchmark (needs libpcl-dev)" OFF)
 set(VEER_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+# The test programs and the veer tool compile their sources in batches (cmake/VeerTargets.cmake): each batch
+# instantiates GoogleTest, Eigen, CLI11 and JSON code once instead of once per file.
+option(VEER_UNITY_BUILD "Compile the test programs and the veer tool as unity builds" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -40,6 +40,15 @@ function(veer_add_executable name)
   veer_target_defaults(${name})
 endfunction()
 
+# veer_unity_build(target): compiles the target's sources in batches of 8 when VEER_UNITY_BUILD is on.
+# A source that clashes with another in its batch (two files' anonymous namespaces defining the same
+# name) gets SKIP_UNITY_BUILD_INCLUSION in its CMakeLists.txt and compiles on its own.
+function(veer_unity_build target)
+  if(VEER_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+endfunction()
+
 function(veer_install_package)
   configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/veer/version.hpp @ONLY)
   install(TARGETS ${ARGN} EXPORT veerTargets

@@ -22,6 +22,7 @@ veer_add_executable(veer
   SOURCES main.cpp shape_obstacles.cpp ${command_sources}
   DEPS veer::veer CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(veer PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+veer_unity_build(veer)  # the subcommands share CLI11 and JSON code: compiled once per batch
 add_subdirectory(replay)  # veer_replay_html: self-contained HTML replays, linked into veer
 if(VEER_BUILD_ROS)
   target_link_libraries(veer PRIVATE veer_ros_bag_reader)  # veer replay-bag

@@ -32,3 +32,9 @@ target_include_directories(perception_test PRIVATE ${PROJECT_SOURCE_DIR}/src/per
 veer_add_test(perception_alloc_test
   SOURCES obstacle_pipeline_alloc_test.cpp
   DEPS veer::perception veer_perception_test_support veer_allocation_counter)
+# Compiled on their own in the unity build (cmake/VeerTargets.cmake): each defines a name that another file of
+# its program defines too.
+set_source_files_properties(
+  depth_image_view_test.cpp depth_projection_test.cpp known_pixel_table_test.cpp lattice_hull_test.cpp
+  obstacle_pipeline_test.cpp shape_filter_test.cpp voxel_octree_test.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -6,3 +6,8 @@ veer_add_test(planning_test
     local_goal_test.cpp
     replan_test.cpp
   DEPS veer::planning)
+# Compiled on their own in the unity build (cmake/VeerTargets.cmake): each defines a name that another file of
+# its program defines too.
+set_source_files_properties(
+  time_parameterization_test.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -17,3 +17,8 @@ veer_add_test(robot_test
 veer_add_test(robot_allocation_test
   SOURCES allocation_test.cpp
   DEPS veer::robot veer_allocation_counter)
+# Compiled on their own in the unity build (cmake/VeerTargets.cmake): each defines a name that another file of
+# its program defines too.
+set_source_files_properties(
+  baxter_test.cpp collision_model_test.cpp jacobian_test.cpp motion_bound_test.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -25,7 +25,15 @@ target_include_directories(sim_closed_loop_test PRIVATE ${PROJECT_SOURCE_DIR}/sr
 
 # The scenario suite run in closed loop at the cameras' full resolution, one case per scenario (about 3 s each in
 # the optimised build): label `suite`, which the sanitizer pass leaves out (CMakePresets.json, README).
-veer_add_test(sim_suite_test
-  SOURCES suite_outcome_test.cpp
-  DEPS veer::io veer::sim
-  LABELS suite)
+# Not built in the sanitizer build, whose test pass leaves it out.
+if(NOT VEER_SANITIZE)
+  veer_add_test(sim_suite_test
+    SOURCES suite_outcome_test.cpp
+    DEPS veer::io veer::sim
+    LABELS suite)
+endif()
+# Compiled on their own in the unity build (cmake/VeerTargets.cmake): each defines a name that another file of
+# its program defines too.
+set_source_files_properties(
+  baseline_policies_test.cpp report_productivity_test.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
