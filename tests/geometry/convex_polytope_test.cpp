@@ -122,18 +122,18 @@ TEST(ConvexPolytope, NearestFeatureIsOnTheHullAndUsuallyTheNearest) {
 TEST(ConvexPolytope, FacePlanesSupportTheHull) {
   // Each triangle's plane: unit outward normal, its corners on it, every vertex behind it (a
   // supporting plane, which the face exit of a penetration relies on).
-  constexpr unsigned kSeed = 41;
-  std::mt19937 rng(kSeed);
+  constexpr unsigned kPlaneSeed = 41;
+  std::mt19937 rng(kPlaneSeed);
   const ConvexPolytope p = test::random_polytope(rng, 40, 0.2);
   const auto planes = p.face_planes();
-  ASSERT_EQ(planes.size(), p.triangles().size()) << "seed " << kSeed;
+  ASSERT_EQ(planes.size(), p.triangles().size()) << "seed " << kPlaneSeed;
   const auto v = p.vertices();
   for (std::size_t f = 0; f < planes.size(); ++f) {
     const auto& t = p.triangles()[f];
     const Eigen::Vector3d n = (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).normalized();
-    EXPECT_NEAR(planes[f].normal.dot(n), 1.0, 1e-12) << "seed " << kSeed << " face " << f;
+    EXPECT_NEAR(planes[f].normal.dot(n), 1.0, 1e-12) << "seed " << kPlaneSeed << " face " << f;
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(planes[f].normal.dot(v[t[k]]), planes[f].offset, 1e-15);
-    for (const auto& q : v) EXPECT_LE(planes[f].normal.dot(q), planes[f].offset + 1e-15) << "seed " << kSeed;
+    for (const auto& q : v) EXPECT_LE(planes[f].normal.dot(q), planes[f].offset + 1e-15) << "seed " << kPlaneSeed;
   }
 }
 
