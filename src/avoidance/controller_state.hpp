@@ -180,10 +180,10 @@ Decision issue(ControllerContext& c, const ControllerInput& in, ControllerMemory
 /// `d` switching to the new path `waypoints` as they are: the arm drifts off them while it sheds the velocity
 /// their first direction does not carry (a step aside, whose forecast models that drift).
 Decision issue_as_planned(ControllerMemory& memory, Decision d, std::vector<Eigen::VectorXd> waypoints, Reason reason);
-/// Where the arm comes to rest braking along a straight line in the direction of `qdot` at the controller's
-/// deceleration (with a margin); none at rest or when that line leaves the joint limits (momentum_start.cpp).
-std::optional<Eigen::VectorXd> braking_line_end(const ControllerContext& c, const Eigen::VectorXd& q,
-                                                const Eigen::VectorXd& qdot);
+/// The arc-length speed (rad/s) the executor keeps when `path` is issued to an arm moving at `qdot`: its speed along
+/// the path's first direction `u` (unit), never faster than it can stop at the next corner (momentum_start.cpp).
+double carried_speed(const ControllerContext& c, const planning::JointPath& path, const Eigen::VectorXd& u,
+                     const Eigen::VectorXd& qdot);
 /// `waypoints` (from the arm's configuration) as the arm can follow them from its velocity: unchanged when the
 /// velocity their first direction does not carry moves the arm less than a tolerance off them, else first along
 /// the braking line, then on to waypoints[1] when `join` (may be null) proves that motion clear, else back along

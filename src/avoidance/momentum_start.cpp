@@ -33,11 +33,10 @@ Eigen::VectorXd first_direction(const std::vector<Eigen::VectorXd>& waypoints) {
 double drift_off(const ControllerContext& c, const std::vector<Eigen::VectorXd>& waypoints,
                  const Eigen::VectorXd& qdot) {
   const Eigen::VectorXd u = first_direction(waypoints);
-  double carried = std::max(0.0, qdot.dot(u));
-  if (carried > 0.0) {
+  double carried = 0.0;
+  if (qdot.dot(u) > 0.0) {
     try {
-      carried = std::min(carried, planning::TimeParameterization::max_start_speed(planning::JointPath(waypoints),
-                                                                                  c.motion_limits, 0.0));
+      carried = carried_speed(c, planning::JointPath(waypoints), u, qdot);
     } catch (const InputError&) {
       carried = 0.0;
     }
@@ -46,8 +45,8 @@ double drift_off(const ControllerContext& c, const std::vector<Eigen::VectorXd>&
   return (lost.array().square() / (2.0 * c.motion_limits.max_acceleration.array())).maxCoeff();
 }
 
-}  // namespace
-
+// Where the arm comes to rest braking along a straight line in the direction of `qdot` at the controller's
+// deceleration (with a margin); none at rest or when that line leaves the joint limits.
 std::optional<Eigen::VectorXd> braking_line_end(const ControllerContext& c, const Eigen::VectorXd& q,
                                                 const Eigen::VectorXd& qdot) {
   const double speed = qdot.norm();
@@ -60,6 +59,14 @@ std::optional<Eigen::VectorXd> braking_line_end(const ControllerContext& c, cons
     return std::nullopt;  // the arm cannot brake along a straight line within its limits: no line to follow
   }
   return end;
+}
+
+}  // namespace
+
+double carried_speed(const ControllerContext& c, const planning::JointPath& path, const Eigen::VectorXd& u,
+                     const Eigen::VectorXd& qdot) {
+  return std::min(std::max(0.0, qdot.dot(u)),
+                  planning::TimeParameterization::max_start_speed(path, c.motion_limits, 0.0));
 }
 
 std::vector<Eigen::VectorXd> start_from_momentum(const ControllerContext& c, const ControllerInput& in,

@@ -43,8 +43,7 @@ Forecast forecast_clearance(ControllerContext& c, const ControllerMemory& m, con
     try {
       planning::JointPath path(std::vector<Eigen::VectorXd>{q, target});
       const Eigen::VectorXd u = delta / length;
-      double sdot = std::max(0.0, qdot.dot(u));
-      sdot = std::min(sdot, planning::TimeParameterization::max_start_speed(path, c.motion_limits, 0.0));
+      const double sdot = carried_speed(c, path, u, qdot);
       profile.emplace(std::move(path), c.motion_limits, std::clamp(speed_scale, 0.0, 1.0), 0.0,
                       planning::PathState{0.0, sdot});
       lost = qdot - sdot * u;
