@@ -120,8 +120,11 @@ struct ControllerMemory {
   const perception::ObstacleSet* ahead{nullptr};  ///< what the path ahead is checked against: seen or &swept
   double obstacle_speed{0.0};                     ///< fastest tracked obstacle of the newest frame, m/s
   // Latches.
-  bool stopped_close{false};            ///< set below the stop distance, cleared beyond the resume distance
-  Eigen::VectorXd evasion_target;       ///< where the last step aside goes (empty: none)
+  bool stopped_close{false};       ///< set below the stop distance, cleared beyond the resume distance
+  Eigen::VectorXd evasion_target;  ///< where the last step aside goes (empty: none)
+  /// The newest frame's decision did not keep the step aside under way (it stopped the arm): the steps until the
+  /// next frame do not take it up again (a stop and a step on alternate steps would rock the arm to and fro).
+  bool evasion_dropped{false};
   std::vector<Eigen::VectorXd> issued;  ///< waypoints of the last path this controller issued
   /// A failed re-plan is not retried until a new frame arrives or the arm is on another path.
   bool plan_failed{false};

@@ -6,6 +6,7 @@
 // to here at the task's speed and on along the path, judged again on every frame.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <span>
 #include <utility>
 #include <vector>
@@ -53,6 +54,35 @@ double kept_clearance(const ControllerContext& c, double distance) {
   return std::min(distance - kKeptTolerance, c.config.safe_distance_m - kClearanceSlack);
 }
 
+// How far past a step aside's target (as a multiple of the step) a stop called on the way ends at worst. Until the
+// stop takes effect the arm follows the step, whose own deceleration would end at the target; the brakes then
+// have to turn the step's acceleration into the full deceleration at the jerk limit (2a/j), during which the arm
+// travels on at about its peak velocity for half that time, and the decision may come a control period late.
+double stop_overshoot(const ControllerContext& c, const Eigen::VectorXd& step, double speed_scale) {
+  double scale = std::numeric_limits<double>::infinity();  // joint velocity per unit of `step` at the peak
+  for (int j = 0; j < step.size(); ++j) {
+    if (std::abs(step[j]) > 0.0) {
+      scale = std::min(scale, speed_scale * c.motion_limits.max_velocity[j] / std::abs(step[j]));
+    }
+  }
+  if (!std::isfinite(scale)) return 0.0;
+  const ControllerConfig& k = c.config;
+  return scale * (k.braking_deceleration / k.braking_jerk + k.control_period_s);
+}
+
+// The step aside from q towards `candidate`, proven together with the stops that may cut it (stop_overshoot):
+// the candidate itself, else the longest part of it whose overshoot stays proven; none when that part is no step.
+std::optional<Eigen::VectorXd> proven_with_its_stop(const ControllerContext& c, const ObstacleQuery& where_they_are,
+                                                    const Eigen::VectorXd& q, const Eigen::VectorXd& candidate) {
+  const Eigen::VectorXd step = candidate - q;
+  const double overshoot = stop_overshoot(c, step, c.config.evade_speed_scale);
+  const double proven = where_they_are.valid_fraction(q, q + (1.0 + overshoot) * step) * (1.0 + overshoot);
+  if (proven >= 1.0 + overshoot) return candidate;
+  const double part = proven - overshoot;
+  if (!(part > 0.0) || part * step.cwiseAbs().maxCoeff() < kMinStepRad) return std::nullopt;
+  return Eigen::VectorXd(q + part * step);
+}
+
 }  // namespace
 
 Eigen::VectorXd up_to_clearance_peak(const ObstacleQuery& where_they_are, const Eigen::VectorXd& q,
@@ -77,7 +107,8 @@ Evasion evade(ControllerContext& c, ControllerMemory& m, const ControllerInput& 
   const bool under_way =
       target_index > 0 && (std::isnan(in.path_s) || in.path_s < path.arc_length_at_waypoint(target_index));
   const double kept = kept_clearance(c, distance);
-  const auto keep_going = [&d]() {
+  const auto keep_going = [&d, &m]() {
+    m.evasion_dropped = false;
     d.action = Action::kFollow;
     d.reason = Reason::kEvading;
     d.speed_factor = 1.0;
@@ -87,9 +118,12 @@ Evasion evade(ControllerContext& c, ControllerMemory& m, const ControllerInput& 
   // Between frames nothing new is known: a step aside under way goes on while its way stays clear of where the
   // obstacles are (re-deciding every step would restart the arm from rest each time and get it nowhere).
   if (!in.new_frame) {
-    if (under_way && c.query(m.seen, kept, 0.0).is_motion_valid(q, m.evasion_target)) return keep_going();
+    if (under_way && !m.evasion_dropped && c.query(m.seen, kept, 0.0).is_motion_valid(q, m.evasion_target)) {
+      return keep_going();
+    }
     return {false, std::move(d)};
   }
+  m.evasion_dropped = true;  // until this frame's decision takes a step
   const double threat = c.query(m.ahead, 0.0, 0.0).dynamic_clearance(q);
   if (!(threat < c.config.safe_distance_m)) {
     if (under_way && c.query(m.seen, kept, 0.0).is_motion_valid(q, m.evasion_target)) return keep_going();
@@ -101,7 +135,13 @@ Evasion evade(ControllerContext& c, ControllerMemory& m, const ControllerInput& 
   const double t_evade = c.clock();
   std::vector<Eigen::VectorXd> candidates = candidates_near(c, path, path.arc_length(here));
   const ObstacleQuery where_they_are_now = c.query(m.seen, 0.0, 0.0);
-  for (Eigen::VectorXd& candidate : candidates) candidate = up_to_clearance_peak(where_they_are_now, q, candidate);
+  // Each step ends before its clearance peak by as much as a stop on the way would overshoot it: braking past
+  // the peak would close in again.
+  for (Eigen::VectorXd& candidate : candidates) {
+    const double overshoot = stop_overshoot(c, candidate - q, c.config.evade_speed_scale);
+    const Eigen::VectorXd peak = up_to_clearance_peak(where_they_are_now, q, q + (1.0 + overshoot) * (candidate - q));
+    candidate = q + (peak - q) / (1.0 + overshoot);
+  }
   if (under_way) candidates.insert(candidates.begin(), m.evasion_target);
   // Every candidate is judged by the clearance it is forecast to keep while the obstacles move on, against
   // braking where the arm is: a step aside must do better than the stop it replaces, at its worst or in the end
@@ -133,18 +173,20 @@ Evasion evade(ControllerContext& c, ControllerMemory& m, const ControllerInput& 
     return a.bucket != b.bucket ? a.bucket > b.bucket : a.last > b.last;
   });
   // The motion itself never closes in on where the obstacles are inside the safe distance, and keeps off the
-  // static scene.
+  // static scene; so does a stop called on the way, up to where it ends at worst.
   const ObstacleQuery where_they_are = c.query(m.seen, kept, c.static_requirement(c.checker.static_clearance(q)));
   int chosen = -1;
   for (const Ranked& r : ranked) {
-    if (where_they_are.is_motion_valid(q, candidates[static_cast<std::size_t>(r.index)])) {
+    Eigen::VectorXd& candidate = candidates[static_cast<std::size_t>(r.index)];
+    if (std::optional<Eigen::VectorXd> proven = proven_with_its_stop(c, where_they_are, q, candidate)) {
+      candidate = std::move(*proven);
       chosen = r.index;
       break;
     }
   }
   d.times.replan_s += c.elapsed_since(t_evade);
   if (chosen < 0) return {false, std::move(d)};
-  if (under_way && chosen == 0) return keep_going();
+  if (under_way && chosen == 0 && candidates[0] == m.evasion_target) return keep_going();
   const Eigen::VectorXd& target = candidates[static_cast<std::size_t>(chosen)];
   std::vector<Eigen::VectorXd> waypoints = {q, target, q};
   // Then the rest of the path after the arm's position; at the path's end, the end itself: the arm may be short
@@ -156,6 +198,7 @@ Evasion evade(ControllerContext& c, ControllerMemory& m, const ControllerInput& 
     waypoints.insert(waypoints.end(), rest.waypoints().begin() + 1, rest.waypoints().end());
   }
   m.evasion_target = target;
+  m.evasion_dropped = false;
   d = issue_as_planned(m, std::move(d), std::move(waypoints), Reason::kEvading);
   d.path_speed_scale = c.config.evade_speed_scale;
   return {true, std::move(d)};

@@ -94,6 +94,30 @@ TEST(JointPlant, BrakesFromFullSpeedWithinTheBrakingDistanceOfItsLimits) {
   EXPECT_LT((plant.q() - here).cwiseAbs().maxCoeff(), 1e-3);  // and settles on the command
 }
 
+TEST(JointPlant, ABrakeBringsEveryJointToRestWithoutDrivingItBack) {
+  // Braking from several speeds, each joint's position only ever moves on in the direction it was moving (a brake
+  // does not reverse a joint), and the arm comes to rest.
+  const PlantLimits l = two_joint_limits();
+  for (const double scale : {0.1, 0.3, 0.6, 1.0}) {
+    const Eigen::Vector2d a(0.0, 0.0), b(3.0, -2.0);
+    const planning::TimeParameterization go = motion(a, b, l, scale);
+    JointPlant plant(l, a);
+    run_and_check(plant, go, 0.6);
+    const Eigen::Vector2d direction = plant.qdot().cwiseSign();
+    plant.set_braking(true);
+    Eigen::VectorXd previous = plant.q();
+    for (int i = 0; i < 300; ++i) {
+      plant.advance(go, 0.6 + i * kDt, kDt);
+      for (Eigen::Index j = 0; j < 2; ++j) {
+        ASSERT_GE(direction[j] * (plant.q()[j] - previous[j]), -1e-12)
+            << "scale " << scale << " joint " << j << " step " << i;
+      }
+      previous = plant.q();
+    }
+    EXPECT_LT(plant.qdot().cwiseAbs().maxCoeff(), 1e-6) << "scale " << scale;
+  }
+}
+
 TEST(JointPlant, ServoLagKeepsTheArmBehindItsCommand) {
   PlantLimits l = two_joint_limits();
   l.tracking_time_constant_s = 0.05;

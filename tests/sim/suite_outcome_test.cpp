@@ -34,12 +34,7 @@ const std::map<std::string, std::string> kGoalNotReachedYet = {};
 
 // Scenarios in which the arm still touches the static scene (the table), and why. That it still does is asserted,
 // so that the day it no longer does this list must shrink; every other scenario must keep off it.
-const std::map<std::string, std::string> kTouchesTheStaticSceneYet = {
-    {"noisy_camera.yaml",
-     "a step aside from a forearm forecast to hit the arm wherever it stops is taken at full speed towards the "
-     "table; abandoned near its end (no step is forecast clear), the stop from that speed ends 1.4 mm into the "
-     "table"},
-};
+const std::map<std::string, std::string> kTouchesTheStaticSceneYet = {};
 
 // How far (rad, any joint) the arm may lag or overshoot the path it was given: new paths start from the arm's
 // momentum, so the paths the controller checked are the ones the arm follows, up to the servo's lag and the stops'
