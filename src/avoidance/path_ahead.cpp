@@ -136,11 +136,21 @@ Decision check_path_ahead(ControllerContext& c, ControllerMemory& m, const Contr
   const double required = required_clearance(c, distance);
   const collision::PathCheckOptions options = path_check_options(c, m, required);
   const double t_check = c.clock();
-  const collision::PathCheckResult& hit = c.paths.check(path.waypoints(), here, *m.ahead, options);
+  const collision::PathCheckResult* hit = &c.paths.check(path.waypoints(), here, *m.ahead, options);
+  if (hit->status == collision::PathStatus::kCollision) {
+    // The path's goal may be closer than the path clearance (the arm stops there: it needs no room to move on);
+    // a re-plan to it keeps only what the goal has (replan()), and so may the path that ends there, or the arm
+    // would re-plan that path on every step.
+    const double goal_clearance = c.query(m.ahead, 0.0, 0.0).dynamic_clearance(path.waypoints().back());
+    const double at_goal = std::clamp(goal_clearance - kClearanceSlack, config.stop_distance_m, required);
+    if (goal_clearance >= c.followable_clearance() && at_goal < required) {
+      hit = &c.paths.check(path.waypoints(), here, *m.ahead, path_check_options(c, m, at_goal));
+    }
+  }
   d.times.path_check_s = c.elapsed_since(t_check);
   d.path_checked = true;
 
-  switch (hit.status) {
+  switch (hit->status) {
     case collision::PathStatus::kFree:
       if (distance < config.safe_distance_m) {
         const double f = (distance - config.stop_distance_m) / (config.safe_distance_m - config.stop_distance_m);
@@ -163,8 +173,9 @@ Decision check_path_ahead(ControllerContext& c, ControllerMemory& m, const Contr
       break;  // a collision, or a check that could not prove the path: both are a collision ahead
   }
   const double s_here = path.arc_length(here);
-  d.predicted = PredictedCollision{hit.collision, s_here + hit.collision_s, hit.collision_s, hit.link, hit.obstacle};
-  return replan(c, m, in, hit.collision, required, ReplanScope::local(config), std::move(d));
+  d.predicted =
+      PredictedCollision{hit->collision, s_here + hit->collision_s, hit->collision_s, hit->link, hit->obstacle};
+  return replan(c, m, in, hit->collision, required, ReplanScope::local(config), std::move(d));
 }
 
 }  // namespace veer::avoidance::detail

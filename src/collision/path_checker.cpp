@@ -310,7 +310,10 @@ const PathCheckResult& PathChecker::check(std::span<const Eigen::VectorXd> waypo
         } else {
           q_ = a + (u / length) * (b - a);
         }
-        if (!check_sample(query, position, s, b)) return finish();
+        // A sample at a waypoint is reused for the next segment (below): its clearances, exact only up to a
+        // cutoff set by the motion still to come, must be good for that segment's motion, not for none.
+        const bool at_waypoint = u >= length && seg + 1 < segments;
+        if (!check_sample(query, position, s, at_waypoint ? waypoints[seg + 2] : b)) return finish();
       }
       checked_here = false;
       result_.checked_s = s;

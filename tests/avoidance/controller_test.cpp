@@ -422,6 +422,61 @@ TEST(Controller, ObstacleOnTheGoalStopsAndWaits) {
   EXPECT_FALSE(d.escalated) << "a blocked goal is waited for";
 }
 
+// A cube beyond the path's goal, along its last direction, at which the goal's clearance (as the controller
+// measures it) is `clearance` to within a few millimetres; the goal is then the path's closest configuration.
+test::VoxelBox cube_beyond_goal(const Fixture& f, double clearance, const ControllerConfig& config) {
+  const Vector3d goal = f.hand_at(f.path.at(f.path.length()));
+  const Vector3d ahead = (goal - f.hand_at(f.path.at(f.path.length() - 0.05))).normalized();
+  ObstacleChecker checker(f.robot.chain, f.robot.collision, {});
+  test::VoxelBox best{};
+  double best_error = std::numeric_limits<double>::infinity();
+  for (double t = 0.05; t < 0.4; t += 0.002) {
+    // Off the axis by a fraction of a voxel too: the snapped cube's faces then move in finer steps.
+    const Vector3d c = goal + t * ahead + Vector3d(0.37, 0.61, 0.19) * std::fmod(t * 250.0, 1.0) * kResolution;
+    const test::VoxelBox cube =
+        test::voxel_box(c - Vector3d::Constant(0.03), c + Vector3d::Constant(0.03), kResolution);
+    const auto set = test::make_obstacles(std::span(&cube, 1), kResolution);
+    CheckRequest request;
+    request.obstacles = &set;
+    request.obstacle_margin_m = config.obstacle_margin_m;
+    const double error = std::abs(checker.query(request).dynamic_clearance(f.path.waypoints().back()) - clearance);
+    if (error < best_error) {
+      best_error = error;
+      best = cube;
+    }
+  }
+  EXPECT_LT(best_error, 1.5e-3) << "no cube gives the goal a clearance of " << clearance;
+  return best;
+}
+
+TEST(Controller, APathToAGoalCloserThanThePathClearanceIsFollowedAsItsRePlanWouldBe) {
+  // The goal is farther than monitoring's followable clearance from the cube but closer than the path clearance.
+  // A re-plan to it would keep only what the goal has; so is the path that ends there checked, and followed as
+  // it is (held to the path clearance, it was re-planned on every step). Closer than followable, it is blocked.
+  Fixture f;
+  const ControllerConfig config = ssm_config();
+  for (const double goal_clearance : {0.122, 0.11}) {
+    const test::VoxelBox cube = cube_beyond_goal(f, goal_clearance, config);
+    auto set = test::make_obstacles(std::span(&cube, 1), kResolution);
+    Controller c(f.robot, {}, config);
+    // A few frames first: until the cube is seen to stand still, monitoring counts it as a person walking.
+    for (int k = 0; k < 3; ++k) {
+      set.timestamp_s = 0.05 * k;
+      (void)step_at(c, f.path, f.path.length() - 0.1, &set, set.timestamp_s);
+    }
+    set.timestamp_s = 0.15;
+    const Decision d = step_at(c, f.path, f.path.length() - 0.1, &set, set.timestamp_s);
+    ASSERT_TRUE(d.path_checked) << goal_clearance << " " << to_string(d.reason) << " "
+                                << (d.closest ? d.closest->distance : -1.0);
+    if (goal_clearance > 0.12) {
+      EXPECT_FALSE(d.replan_attempted) << "goal clearance " << goal_clearance;
+      EXPECT_TRUE(d.action == Action::kFollow || d.action == Action::kScaleSpeed) << to_string(d.reason);
+    } else {
+      EXPECT_EQ(d.action, Action::kStop) << "goal clearance " << goal_clearance << ": " << to_string(d.reason);
+    }
+  }
+}
+
 // Escalation (docs/avoidance.md): a still cube on the path, a local re-plan too small to pass it (one iteration: the
 // straight motion to the local goal is blocked), deterministic settings (work budgets only).
 ControllerConfig narrow_region_config() {

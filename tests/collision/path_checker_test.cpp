@@ -4,10 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <vector>
 
 #include "support/dense_truth.hpp"
 #include "support/voxel_boxes.hpp"
+#include "veer/geometry/capsule.hpp"
+#include "veer/perception/voxel_key.hpp"
+#include "veer/perception/voxel_obstacles.hpp"
 #include "veer/robot/baxter.hpp"
 
 namespace veer::collision {
@@ -199,6 +204,69 @@ TEST(PathChecker, RandomPathsAgreeWithDenseGroundTruth) {
   EXPECT_LT(colliding, cases * 4 / 5);
   EXPECT_LE(near_misses, cases / 20);
   std::printf("%d cases: %d colliding, %d near misses\n", cases, colliding, near_misses);
+}
+
+TEST(PathChecker, PathsOfManyShortSegmentsClearOfTheObstaclesAreFree) {
+  // Re-planned paths have many waypoints, some only millimetres apart. A sample at a waypoint serves the next
+  // segment too, so the clearances it measured must be good for that segment's motion: a path that dense ground
+  // truth finds clear by more than 2 cm is free, whatever its waypoints.
+  const Scene scene;
+  const auto& chain = scene.robot.chain;
+  PathChecker checker(chain, scene.robot.collision);
+  int clear_paths = 0;
+  for (int c = 0; c < 150; ++c) {
+    const unsigned seed = 5000 + c;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    VectorXd q(7);
+    for (int j = 0; j < 7; ++j) {
+      const double lo = chain.lower_limits()[j], hi = chain.upper_limits()[j];
+      q[j] = lo + (0.3 + 0.4 * unit(rng)) * (hi - lo);
+    }
+    std::vector<VectorXd> path = {q};
+    const int waypoints = 4 + static_cast<int>(unit(rng) * 12);
+    for (int w = 1; w < waypoints; ++w) {
+      VectorXd step = VectorXd::NullaryExpr(7, [&](Eigen::Index) { return unit(rng) - 0.5; });
+      // Segments from 1 mm to 0.3 rad long.
+      step *= (unit(rng) < 0.4 ? 1e-3 + 4e-3 * unit(rng) : 0.3 * unit(rng)) / step.norm();
+      path.push_back(path.back() + step);
+    }
+    // One rod 60 cm long along a random direction, 5-35 cm from a random point of the swept region: its voxels'
+    // bounding box is far larger than the rod, a loose early bound where the checker does not run GJK.
+    const int seg = static_cast<int>(unit(rng) * (path.size() - 1));
+    const VectorXd at = path[seg] + unit(rng) * (path[seg + 1] - path[seg]);
+    const Vector3d centre =
+        scene.hand_at(at) +
+        Vector3d(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5).normalized() * (0.05 + 0.3 * unit(rng));
+    const Vector3d axis = Vector3d(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5).normalized();
+    std::vector<perception::VoxelKey> keys;
+    for (double t = -0.3; t <= 0.3; t += 0.25 * kResolution) {
+      const Vector3d p = centre + t * axis;
+      const auto key = [&](int i) {
+        return static_cast<std::uint16_t>(static_cast<int>(std::floor(p[i] / kResolution)) +
+                                          perception::kVoxelKeyOffset);
+      };
+      const perception::VoxelKey k{key(0), key(1), key(2)};
+      if (keys.empty() || !(keys.back() == k)) keys.push_back(k);
+    }
+    perception::ObstacleSet obstacles;
+    obstacles.resolution_m = kResolution;
+    obstacles.status = perception::FrameStatus::kOk;
+    perception::add_voxel_obstacle(keys, obstacles);
+    // Ground truth against a capsule that holds every voxel cube (each within a voxel diagonal of the axis).
+    geometry::PlacedShape shape{geometry::Capsule{std::sqrt(3.0) * kResolution, 0.6}};
+    shape.X_WS.linear() = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), axis).toRotationMatrix();
+    shape.X_WS.translation() = centre;
+    const test::DenseTruth truth = test::dense_truth(chain, scene.robot.collision, scene.bound, path,
+                                                     std::span<const geometry::PlacedShape>(&shape, 1), 0.0, 2e-3);
+    if (truth.collides || truth.min_clearance < 0.02) continue;
+    ++clear_paths;
+    const PathCheckResult& r = checker.check(path, {}, obstacles, adaptive_options());
+    EXPECT_EQ(r.status, PathStatus::kFree)
+        << "seed " << seed << ": " << to_string(r.source) << " at segment " << r.collision.segment << " of "
+        << path.size() - 1 << ", truth clearance " << truth.min_clearance;
+  }
+  EXPECT_GT(clear_paths, 40);  // enough clear paths to mean something (64 of 150 with these seeds)
 }
 
 TEST(PathChecker, StepsGrowInFreeSpaceAndShrinkNearObstacles) {
