@@ -188,8 +188,12 @@ Decision decide(ControllerContext& c, ControllerMemory& m, const ControllerInput
   }
   m.stopped_close = false;
 
-  // Moving obstacles are looked at earlier: as far as the fastest of them gets within the prediction horizon.
-  const double check_distance = config.check_distance_m + m.obstacle_speed * config.prediction_horizon_s;
+  // Moving obstacles are looked at earlier: as far as the fastest of them gets within the prediction horizon. A
+  // path found blocked stays checked a little farther out: the distance and the tracked speeds jitter, and
+  // "clear" on every other frame would reset the stop that escalation past a dead end waits for.
+  const double check_distance = config.check_distance_m + m.obstacle_speed * config.prediction_horizon_s +
+                                (m.blocked_ahead ? kCheckDistanceHysteresis : 0.0);
+  m.blocked_ahead = false;
   if (!(distance < check_distance)) {
     d.action = Action::kFollow;
     d.reason = Reason::kClear;
@@ -202,6 +206,7 @@ Decision decide(ControllerContext& c, ControllerMemory& m, const ControllerInput
   }
   if (d.action == Action::kScaleSpeed) return keep_separation(std::move(d), separation);
   if (d.action == Action::kStop && (d.reason == Reason::kLocalGoalBlocked || d.reason == Reason::kNoLocalPath)) {
+    m.blocked_ahead = true;
     // A dead end: step aside if an obstacle is coming, else escalate (escalation.cpp) when it is due.
     Evasion aside = evade(c, m, in, distance, std::move(d));
     if (aside.taken) return std::move(aside.decision);

@@ -37,6 +37,8 @@ constexpr double kCheckHysteresis = 0.01;
 // A motion that starts (or ends) closer to the static scene than static_clearance must keep only this much
 // (m) less than its ends have, so that an arm already near a table can still move away from it.
 constexpr double kStaticSlack = 1e-3;
+// How much farther (m) than the check distance a path found blocked is still checked.
+constexpr double kCheckDistanceHysteresis = 0.05;
 // Joint speed (rad/s, every joint) below which the arm counts as at rest.
 constexpr double kAtRest = 1e-3;
 // Time step (s) at which a motion's clearance is forecast.
@@ -125,6 +127,9 @@ struct ControllerMemory {
   /// The newest frame's decision did not keep the step aside under way (it stopped the arm): the steps until the
   /// next frame do not take it up again (a stop and a step on alternate steps would rock the arm to and fro).
   bool evasion_dropped{false};
+  /// The last path check found the path blocked with no way past (a dead end): the check distance has its
+  /// hysteresis (kCheckDistanceHysteresis).
+  bool blocked_ahead{false};
   std::vector<Eigen::VectorXd> issued;  ///< waypoints of the last path this controller issued
   /// A failed re-plan is not retried until a new frame arrives or the arm is on another path.
   bool plan_failed{false};

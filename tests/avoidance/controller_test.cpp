@@ -477,6 +477,39 @@ TEST(Controller, APathToAGoalCloserThanThePathClearanceIsFollowedAsItsRePlanWoul
   }
 }
 
+TEST(Controller, APathFoundBlockedStaysCheckedAlittleBeyondTheCheckDistance) {
+  // A cube on the goal blocks the path. Backing away along the path, the first arm position a fresh controller
+  // calls clear is still checked (and stopped for) by one that has just found the path blocked, until the distance
+  // has grown by the hysteresis; beyond that both call it clear.
+  Fixture f;
+  const ControllerConfig config = test_config();
+  const test::VoxelBox on_goal = f.cube_at(f.path.length(), 0.08);
+  const auto set = test::make_obstacles(std::span(&on_goal, 1), kResolution);
+  const auto fresh = [&](double s) {
+    Controller c(f.robot, {}, config);
+    return step_at(c, f.path, s, &set);
+  };
+  double s_blocked = f.path.length() - 0.3;
+  ASSERT_EQ(fresh(s_blocked).reason, Reason::kLocalGoalBlocked);
+  double s_clear = s_blocked;
+  while (s_clear > 0.0 && fresh(s_clear).reason != Reason::kClear) s_clear -= 0.002;
+  ASSERT_GT(s_clear, 0.0) << "no clear position on the path";
+  s_blocked = s_clear + 0.002;
+  ASSERT_EQ(fresh(s_blocked).reason, Reason::kLocalGoalBlocked);
+  const double clear_distance = fresh(s_clear).closest->distance;
+
+  Controller latched(f.robot, {}, config);
+  ASSERT_EQ(step_at(latched, f.path, s_blocked, &set).reason, Reason::kLocalGoalBlocked);
+  const Decision next = step_at(latched, f.path, s_clear, &set, 0.01);
+  EXPECT_EQ(next.action, Action::kStop);
+  EXPECT_EQ(next.reason, Reason::kLocalGoalBlocked);
+  // Farther than the hysteresis (5 cm) beyond: clear again.
+  double s_far = s_clear;
+  while (s_far > 0.0 && fresh(s_far).closest->distance < clear_distance + 0.06) s_far -= 0.01;
+  ASSERT_GT(s_far, 0.0);
+  EXPECT_EQ(step_at(latched, f.path, s_far, &set, 0.02).reason, Reason::kClear);
+}
+
 // Escalation (docs/avoidance.md): a still cube on the path, a local re-plan too small to pass it (one iteration: the
 // straight motion to the local goal is blocked), deterministic settings (work budgets only).
 ControllerConfig narrow_region_config() {

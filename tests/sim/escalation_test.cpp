@@ -15,8 +15,9 @@
 namespace veer::sim {
 namespace {
 
-// The box stops the local re-plan at the Kinect V2's resolution (at half or a quarter, the coarser hull lets the
-// local re-plan through alone).
+// The box stops the local re-plan at the Kinect V2's resolution when the re-plan's region is 0.3 rad (kSmallRegion;
+// at half or a quarter of the resolution, the coarser hull lets the local re-plan through alone, and with the
+// default 0.5 rad the local re-plan finds its way round).
 RunOptions resolution(int width, int height) {
   RunOptions o;
   o.camera_width = width;
@@ -24,6 +25,8 @@ RunOptions resolution(int width, int height) {
   o.record_replay = false;
   return o;
 }
+
+constexpr const char* kSmallRegion = "plan_region: 0.3";
 
 // data/scenarios/<file> with `controller_block` appended (empty: as it is).
 Scenario scenario(const std::string& file, const std::string& controller_block = "") {
@@ -46,12 +49,13 @@ void expect_safe(const Report& r) {
 }
 
 TEST(Escalation, ABoxRestingOnThePathIsPassedOnlyByEscalating) {
-  const Report with = run(scenario("resting_box.yaml"));
+  const Report with = run(scenario("resting_box.yaml", std::string("controller: {") + kSmallRegion + "}\n"));
   expect_safe(with);
   EXPECT_GT(with.escalations, 0);
   EXPECT_TRUE(with.reached_goal) << "goal " << with.final_goal_distance << " rad away at the end";
 
-  const Report without = run(scenario("resting_box.yaml", "controller: {escalation: {enabled: false}}\n"));
+  const Report without = run(
+      scenario("resting_box.yaml", std::string("controller: {") + kSmallRegion + ", escalation: {enabled: false}}\n"));
   expect_safe(without);
   EXPECT_EQ(without.escalations, 0);
   EXPECT_FALSE(without.reached_goal) << "the local re-plan alone must not pass the box, or the scenario shows nothing";
@@ -59,7 +63,8 @@ TEST(Escalation, ABoxRestingOnThePathIsPassedOnlyByEscalating) {
 
 // With `widen: 1` the first stage is the local re-plan again: what gets the arm past the box is the global re-plan.
 TEST(Escalation, TheGlobalRePlanAlonePassesTheBox) {
-  const Report r = run(scenario("resting_box.yaml", "controller: {escalation: {widen: 1}}\n"));
+  const Report r =
+      run(scenario("resting_box.yaml", std::string("controller: {") + kSmallRegion + ", escalation: {widen: 1}}\n"));
   expect_safe(r);
   EXPECT_GT(r.escalations, 0);
   EXPECT_TRUE(r.reached_goal) << "goal " << r.final_goal_distance << " rad away at the end";

@@ -225,16 +225,16 @@ TEST(ReproducibleRun, TheDefaultDemoGivesTheSameReportAndDecisionsTwice) {
 }
 
 // Escalation's global re-plan runs in a worker thread; out of real time its result is taken up a fixed number of
-// steps after the request, so an escalating run (data/scenarios/resting_box.yaml at the camera's resolution, where
-// the box stops the local re-plan) decides the same twice.
+// steps after the request, so an escalating run (data/scenarios/resting_box.yaml at the camera's resolution with a
+// 0.3 rad re-plan region, where the box stops the local re-plan) decides the same twice.
 TEST(ReproducibleRun, AnEscalatingRunGivesTheSameReportAndDecisionsTwice) {
   RunOptions full = quick();
   full.camera_width = 0;  // the scenario's camera
   full.camera_height = 0;
   // `widen: 1` leaves the way past the box to the global re-plan (tests/sim/escalation_test.cpp).
-  const Scenario s = io::parse_scenario(
-      read_text(test::source_file("data/scenarios/resting_box.yaml")) + "controller: {escalation: {widen: 1}}\n",
-      "resting_box.yaml", test::source_file("data/scenarios"));
+  const Scenario s = io::parse_scenario(read_text(test::source_file("data/scenarios/resting_box.yaml")) +
+                                            "controller: {plan_region: 0.3, escalation: {widen: 1}}\n",
+                                        "resting_box.yaml", test::source_file("data/scenarios"));
   const RecordedRun a = run_recorded(s, full);
   const RecordedRun b = run_recorded(s, full);
   ASSERT_GT(a.result.report.escalations, 0);
