@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "triangle_closest_point.hpp"
@@ -176,6 +177,42 @@ void ConvexPolytope::build_triangle_fans() {
     const Eigen::Vector3d unit = length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
     planes_.push_back({unit, unit.dot(vertices_[t[0]])});
   }
+  build_plane_arrays();
+}
+
+void ConvexPolytope::build_plane_arrays() {
+  const std::size_t padded = (planes_.size() + kClearanceBlock - 1) / kClearanceBlock * kClearanceBlock;
+  plane_x_.assign(padded, 0.0);
+  plane_y_.assign(padded, 0.0);
+  plane_z_.assign(padded, 0.0);
+  plane_offset_.assign(padded, std::numeric_limits<double>::infinity());
+  for (std::size_t j = 0; j < planes_.size(); ++j) {
+    const FacePlane& plane = planes_[j];
+    plane_x_[j] = plane.normal.x();
+    plane_y_[j] = plane.normal.y();
+    plane_z_[j] = plane.normal.z();
+    // A degenerate triangle's zero plane says nothing about the boundary: it never binds.
+    plane_offset_[j] = plane.normal.squaredNorm() > 0.0 ? plane.offset : std::numeric_limits<double>::infinity();
+  }
+}
+
+double ConvexPolytope::plane_clearance(const Eigen::Vector3d& q, double floor) const {
+  const double qx = q.x(), qy = q.y(), qz = q.z();
+  double nearest = std::numeric_limits<double>::infinity();
+  // Blocks without a branch inside (vector code), the early stop checked once per block.
+  for (std::size_t j = 0; j < plane_offset_.size(); j += kClearanceBlock) {
+    std::array<double, kClearanceBlock> d;
+    for (int k = 0; k < kClearanceBlock; ++k) {
+      const std::size_t i = j + static_cast<std::size_t>(k);
+      d[k] = plane_offset_[i] - (plane_x_[i] * qx + plane_y_[i] * qy + plane_z_[i] * qz);
+    }
+    static_assert(kClearanceBlock == 8);
+    const double m = std::min(std::min(std::min(d[0], d[1]), std::min(d[2], d[3])),
+                              std::min(std::min(d[4], d[5]), std::min(d[6], d[7])));
+    nearest = std::min(nearest, m);
+    if (nearest < floor) break;
+  }
+  return nearest;
 }
 
 ConvexPolytope::Feature ConvexPolytope::nearest_feature(const Eigen::Vector3d& p, int start) const {

@@ -45,6 +45,15 @@ class ConvexPolytope {
   };
   /// One plane per triangle, in the order of `triangles()`.
   [[nodiscard]] std::span<const FacePlane> face_planes() const { return planes_; }
+  /// Indices (into `triangles()`) of the triangles that have vertex `i` as a corner.
+  [[nodiscard]] std::span<const int> triangles_around(int i) const {
+    if (fan_offsets_.empty()) return {};
+    return {fans_.data() + fan_offsets_[i], fans_.data() + fan_offsets_[i + 1]};
+  }
+  /// The smallest of offset - normal · q over every face plane (local frame, metres): for q inside
+  /// the polytope, its distance from the boundary (negative outside). Stops early, returning a value
+  /// below `floor`, once some plane is nearer than `floor`; +infinity when there are no triangles.
+  [[nodiscard]] double plane_clearance(const Eigen::Vector3d& q, double floor) const;
 
   /// Farthest vertex (local frame) in direction `d`, by a full scan.
   [[nodiscard]] Eigen::Vector3d support(const Eigen::Vector3d& d) const;
@@ -133,6 +142,7 @@ class ConvexPolytope {
   void build_adjacency(const std::vector<std::vector<int>>& neighbours);
   void build_spine();
   void build_triangle_fans();
+  void build_plane_arrays();
 
   // One neighbour of a vertex with its coordinates copied in: the climb reads a vertex's
   // neighbours as one contiguous run, without a second indirection to the vertex array.
@@ -175,6 +185,10 @@ class ConvexPolytope {
   std::vector<int> fan_offsets_;  // CSR: triangles around vertex i are fans_[fan_offsets_[i] .. fan_offsets_[i+1])
   std::vector<int> fans_;
   std::vector<FacePlane> planes_;  // one per triangle, see face_planes()
+  // The planes again, one array per coordinate (padded to a multiple of kClearanceBlock with planes
+  // that never bind): plane_clearance() then runs as vector code.
+  static constexpr int kClearanceBlock = 8;
+  std::vector<double> plane_x_, plane_y_, plane_z_, plane_offset_;
   std::vector<int> seeds_;
   std::vector<int> start_table_;
   Eigen::Vector3d centroid_{Eigen::Vector3d::Zero()};

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "veer/geometry/detail/gjk_simplex.hpp"
@@ -14,10 +16,6 @@
 #include "veer/geometry/support_map.hpp"
 
 namespace veer::geometry {
-
-template <SupportMap A, SupportMap B>
-DistanceResult distance(const A& a, const Eigen::Isometry3d& X_WA, const B& b, const Eigen::Isometry3d& X_WB,
-                        const DistanceOptions& options, DistanceCache& cache);
 
 namespace detail {
 
@@ -37,12 +35,85 @@ bool point_of_b_inside_a(const A& a, const GjkSimplex& s) {
   }
 }
 
+// The point of B nearest to A's axis line: GJK in the plane across the axis (A's xy plane) on B's
+// shadow there, whose support along a direction of that plane is B's support along it. Writes the
+// point (a convex combination of B's support points, A's frame) and returns true once the shadow's
+// duality gap is within `tolerance`; false when the axis line meets B's shadow (or rounding stalls
+// the search). `hint_b` is B's support hint, as everywhere; `calls` counts the support calls.
+template <SupportMap Core, SupportMap A, SupportMap B>
+bool nearest_to_axis(const Core& core, const MinkowskiDifference<A, B>& md, double tolerance, int& hint_b,
+                     Eigen::Vector3d& p, int& calls) {
+  // B's point (A's frame) lowest along the plane direction d.
+  auto lowest = [&](const Eigen::Vector2d& d) {
+    ++calls;
+    return md.to_a(core.support(md.direction_to_b(Eigen::Vector3d(-d.x(), -d.y(), 0.0)), hint_b));
+  };
+  // First direction: from the axis towards B's spine midpoint.
+  const Spine spine = core.spine();
+  const Eigen::Vector3d mid = md.to_a(0.5 * (spine.a + spine.b));
+  std::array<Eigen::Vector3d, 3> q;  // the simplex's points of B (A's frame); their shadows are q[k].head<2>()
+  std::array<double, 3> weight{1.0, 0.0, 0.0};
+  q[0] = lowest(mid.head<2>());
+  int n = 1;
+  Eigen::Vector2d v = q[0].head<2>();
+  constexpr int kMaxIterations = 32;
+  for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
+    const double vv = v.squaredNorm();
+    if (!(vv > 0.0)) return false;  // the axis line meets B
+    const Eigen::Vector3d s = lowest(v);
+    const double sv = s.head<2>().dot(v);
+    // Every point of the shadow lies at least sv / |v| from the axis along v: the gap bounds |v|'s error.
+    if (vv - sv <= tolerance * std::sqrt(vv)) {
+      p.setZero();
+      for (int k = 0; k < n; ++k) p += weight[k] * q[k];
+      return true;
+    }
+    q[n++] = s;
+    // The shadow simplex's point closest to the origin: the best of its vertices and edges (a
+    // triangle around the origin means the axis line meets B).
+    if (n == 3) {
+      const Eigen::Vector2d a = q[0].head<2>(), b = q[1].head<2>(), c = q[2].head<2>();
+      auto cross = [](const Eigen::Vector2d& x, const Eigen::Vector2d& y) { return x.x() * y.y() - x.y() * y.x(); };
+      const double ab = cross(a, b), bc = cross(b, c), ca = cross(c, a);
+      if ((ab >= 0.0 && bc >= 0.0 && ca >= 0.0) || (ab <= 0.0 && bc <= 0.0 && ca <= 0.0)) return false;
+    }
+    double best = INFINITY;
+    int keep[2] = {0, 0};
+    double t_best = 0.0;
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 1; j < n; ++j) {
+        const Eigen::Vector2d a = q[i].head<2>();
+        const Eigen::Vector2d e = q[j].head<2>() - a;
+        const double ee = e.squaredNorm();
+        const double t = ee > 0.0 ? std::clamp(-a.dot(e) / ee, 0.0, 1.0) : 0.0;
+        const double d = (a + t * e).squaredNorm();
+        if (d < best) best = d, keep[0] = i, keep[1] = j, t_best = t;
+      }
+    }
+    // Plain GJK decreases |v| strictly; no decrease means rounding dominates.
+    if (!(best < vv)) return false;
+    const std::array<Eigen::Vector3d, 3> old = q;
+    if (t_best <= 0.0 || t_best >= 1.0) {
+      q[0] = old[t_best <= 0.0 ? keep[0] : keep[1]];
+      weight = {1.0, 0.0, 0.0};
+      n = 1;
+    } else {
+      q[0] = old[keep[0]];
+      q[1] = old[keep[1]];
+      weight = {1.0 - t_best, t_best, 0.0};
+      n = 2;
+    }
+    v = weight[0] * q[0].head<2>() + weight[1] * q[1].head<2>();
+  }
+  return false;
+}
+
 /// Penetration depth of overlapping cores when A's core is a cylinder and B leaves it sideways
 /// (perpendicular to the axis), proven without EPA; false (r untouched) otherwise.
 ///
 /// Lower bound: B must at least move its every point out of A, so the depth is at least the distance
 /// from any point p of B inside A to A's surface, min(radius - |p_xy|, half_length - |p_z|). The point
-/// of B nearest to A's axis segment (a GJK distance query of that segment against B) is the deepest
+/// of B nearest to A's axis line (GJK on B's shadow across the axis, nearest_to_axis) is the deepest
 /// sideways. Upper bound: the support of A ⊖ B along that point's radial direction u. When the two
 /// meet within `tolerance` the exit is along u and the depth is proven; otherwise (B leaves through a
 /// rim or an end disc, or the axis pierces B) EPA decides.
@@ -54,11 +125,6 @@ template <SupportMap A, SupportMap B>
     return false;
   } else {
     const Rim rim = a.rim();
-    DistanceOptions options;
-    options.absolute_tolerance = 0.25 * tolerance;  // the rest of the tolerance is the certificate's
-    options.cutoff = rim.radius;                    // farther from the axis, no point of B is inside A
-    DistanceCache cache;
-    cache.hint_b = hint_b;
     // B's core (without its margin, which the caller adds): its witness must be a point of the core.
     const auto& core = [&b]() -> const auto& {
       if constexpr (requires { b.core; }) {
@@ -69,16 +135,14 @@ template <SupportMap A, SupportMap B>
     }
     ();
     if (core.margin() != 0.0) return false;
-    const DistanceResult axis =
-        distance(SegmentSupport{rim.half_length}, Eigen::Isometry3d::Identity(), core, md.pose_of_b(), options, cache);
-    if (!(axis.distance > 0.0)) return false;  // the axis touches or pierces B (or the query failed)
-    // Both witnesses are in A's frame (the segment sits at A's origin). B's is a convex combination
-    // of B's support points, so a point of B whatever the accuracy of the query.
-    const Eigen::Vector3d p = axis.p_WB;
+    Eigen::Vector3d p;
+    int calls = 0;
+    // The rest of the tolerance is the certificate's.
+    if (!nearest_to_axis(core, md, 0.25 * tolerance, hint_b, p, calls)) return false;
     const double rho = std::sqrt(p.x() * p.x() + p.y() * p.y());
     const double side = rim.radius - rho;
     const double end = rim.half_length - std::abs(p.z());
-    if (!(side > 0.0) || !(side <= end) || std::abs(axis.p_WA.z()) >= rim.half_length) return false;
+    if (!(side > 0.0) || !(side <= end)) return false;
     const Eigen::Vector3d u(p.x() / rho, p.y() / rho, 0.0);
     const SupportPoint top = md.support(u, hint_a, hint_b);
     const double reach = u.dot(top.w);
@@ -89,7 +153,7 @@ template <SupportMap A, SupportMap B>
     r.normal = u;
     r.p_B = p;
     r.p_A = Eigen::Vector3d(rim.radius * u.x(), rim.radius * u.y(), p.z());
-    r.iterations = axis.iterations + 1;
+    r.iterations = calls + 1;
     return true;
   }
 }
