@@ -121,7 +121,7 @@ template <SupportMap A, SupportMap B>
       lateral_failed = true;  // unless it returns at once
       detail::PenetrationResult pen;
       const int near_contact = hint_b;  // the walk's vertex (the lateral exit moves the hint away)
-      if (detail::lateral_exit(a, b, md, abs_tol, hint_a, hint_b, pen) ||
+      if (detail::lateral_exit(a, b, md, s.b[0], abs_tol, hint_a, hint_b, pen) ||
           detail::face_exit(a, b, md, abs_tol, near_contact, hint_a, hint_b, pen)) {
         detail::store(s, hint_a, hint_b, cache);
         return detail::penetrating_result(pen, a.margin(), b.margin(), abs_tol, X_WA, 0);
@@ -196,7 +196,7 @@ template <SupportMap A, SupportMap B>
     detail::store(s, hint_a, hint_b, cache);
     detail::PenetrationResult pen;
     const int near_contact = hint_b;  // GJK's last vertex (the lateral exit moves the hint away)
-    if (lateral_failed || !(detail::lateral_exit(a, b, md, abs_tol, hint_a, hint_b, pen) ||
+    if (lateral_failed || !(detail::lateral_exit(a, b, md, s.b[0], abs_tol, hint_a, hint_b, pen) ||
                             detail::face_exit(a, b, md, abs_tol, near_contact, hint_a, hint_b, pen))) {
       pen = detail::penetration(md, start, s.n, abs_tol, hint_a, hint_b);
     }
