@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "reference.hpp"
 #include "veer/error.hpp"
@@ -151,6 +153,47 @@ TEST(ConvexPolytope, DegenerateSegmentHasNoVolume) {
   EXPECT_TRUE(seg.support({0, 0, 1}).isApprox(Eigen::Vector3d(0, 0, 1)));
   ASSERT_EQ(seg.neighbours(0).size(), 1u);
   EXPECT_EQ(seg.neighbours(0)[0], 1);
+}
+
+TEST(ConvexPolytope, PlaneClearanceIsTheNearestPlaneAndStopsBelowTheFloor) {
+  // Against a scan of every face plane, on hulls that fill a part of one block of planes, one block
+  // and several; stopped early, the value falls below the floor exactly when the nearest plane does.
+  constexpr unsigned kClearanceSeed = 52;
+  std::mt19937 rng(kClearanceSeed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int n : {5, 7, 60, 300}) {
+    const ConvexPolytope hull = test::ellipsoid_polytope(rng, n, {0.05, 0.08, 0.25});
+    for (int k = 0; k < 40; ++k) {
+      const Eigen::Vector3d q(0.07 * u(rng), 0.1 * u(rng), 0.3 * u(rng));
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& plane : hull.face_planes()) nearest = std::min(nearest, plane.offset - plane.normal.dot(q));
+      EXPECT_NEAR(hull.plane_clearance(q, -std::numeric_limits<double>::infinity()), nearest, 1e-15)
+          << "seed " << kClearanceSeed << " n " << n << " case " << k;
+      const double floor = nearest + (k % 2 == 0 ? 1e-3 : -1e-3);
+      const double stopped = hull.plane_clearance(q, floor);
+      EXPECT_GE(stopped, nearest - 1e-15) << "seed " << kClearanceSeed << " n " << n << " case " << k;
+      if (nearest < floor) {
+        EXPECT_LT(stopped, floor) << "seed " << kClearanceSeed << " n " << n << " case " << k;
+      } else {
+        EXPECT_NEAR(stopped, nearest, 1e-15) << "seed " << kClearanceSeed << " n " << n << " case " << k;
+      }
+    }
+    // Each vertex's triangles, against a scan of every triangle.
+    for (int i = 0; i < hull.vertex_count(); ++i) {
+      std::vector<int> expected;
+      for (std::size_t j = 0; j < hull.triangles().size(); ++j) {
+        const auto& t = hull.triangles()[j];
+        if (t[0] == i || t[1] == i || t[2] == i) expected.push_back(static_cast<int>(j));
+      }
+      std::vector<int> got(hull.triangles_around(i).begin(), hull.triangles_around(i).end());
+      std::sort(got.begin(), got.end());
+      EXPECT_EQ(got, expected) << "seed " << kClearanceSeed << " n " << n << " vertex " << i;
+    }
+  }
+  // A hull without triangles has no planes and no triangles around its vertices.
+  const ConvexPolytope segment = ConvexPolytope::from_adjacency({{0, 0, 0}, {1, 0, 0}}, {{1}, {0}});
+  EXPECT_EQ(segment.plane_clearance(Eigen::Vector3d::Zero(), 0.0), std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(segment.triangles_around(0).empty());
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -557,6 +558,102 @@ TEST(Distance, CylinderHullFaceExitMatchesDirectionSearch) {
     EXPECT_NEAR(best, 1.0, 1e-12) << "seed " << kSeed << " case " << k;
   }
   EXPECT_GE(by_face, kCases / 2) << "seed " << kSeed;
+}
+
+TEST(Distance, CylinderHullFaceExitOnLargerHullsMatchesDirectionSearch) {
+  // As above on hulls of 70 points (136 triangles, more than the face exit once scanned: it now
+  // descends over the faces and checks every plane on any hull size), against the same search.
+  constexpr unsigned kSeed = 54;
+  std::mt19937 rng(kSeed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Cylinder arm{0.06, 0.35};
+  const CylinderSupport cylinder = support_map(arm);
+  int by_face = 0;
+  constexpr int kCases = 4;
+  for (int k = 0; k < kCases; ++k) {
+    const ConvexPolytope hull = test::ellipsoid_polytope(rng, 70, {0.05, 0.08, 0.25});
+    const auto& t = hull.triangles()[static_cast<std::size_t>(u(rng) * hull.triangles().size())];
+    const auto v = hull.vertices();
+    const Vector3d n = (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).normalized();
+    const Vector3d centroid = (v[t[0]] + v[t[1]] + v[t[2]]) / 3.0;
+    const Eigen::AngleAxisd spin(2.0 * std::numbers::pi * u(rng), n);
+    const double tilt = 0.35 + 0.87 * u(rng);
+    const Vector3d axis = spin * (std::cos(tilt) * n + std::sin(tilt) * n.unitOrthogonal());
+    Isometry3d X_WC = Isometry3d::Identity();
+    X_WC.linear() = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), axis.normalized()).toRotationMatrix();
+    int hint = -1;
+    const Vector3d deepest = X_WC.linear() * cylinder.support(X_WC.linear().transpose() * -n, hint);
+    const double delta = 5e-4 + 2e-3 * u(rng);
+    X_WC.translation() = centroid - delta * n - deepest;
+    const DistanceResult r = query(arm, X_WC, hull, Isometry3d::Identity());
+    const std::vector<Vector3d> w = test::world_vertices(hull, Isometry3d::Identity());
+    const double depth = test::cylinder_polytope_depth(arm.radius, 0.5 * arm.length, X_WC, w, hull);
+    EXPECT_EQ(r.status, DistanceStatus::kPenetrating) << "seed " << kSeed << " case " << k;
+    EXPECT_NEAR(-r.distance, depth, 1e-9) << "seed " << kSeed << " case " << k;
+    EXPECT_LE(r.upper_bound - r.lower_bound, 1e-9) << "seed " << kSeed << " case " << k;
+    expect_consistent(r);
+    const Vector3d n_C = X_WC.linear().transpose() * r.normal_W;
+    if (r.penetration_iterations != 1 || std::abs(n_C.z()) < 1e-12) continue;  // EPA or the lateral exit
+    ++by_face;
+    double best = 0.0;
+    for (const auto& plane : hull.face_planes()) best = std::max(best, -plane.normal.dot(r.normal_W));
+    EXPECT_NEAR(best, 1.0, 1e-12) << "seed " << kSeed << " case " << k;
+  }
+  EXPECT_GE(by_face, kCases / 2) << "seed " << kSeed;
+}
+
+TEST(Distance, LateralExitFindsTheHullPointNearestTheAxisLine) {
+  // The shadow GJK of the lateral exit (detail::nearest_to_axis) against a scan of every hull vertex
+  // and edge projected across the axis; where GJK on a 10 m segment along the axis (a 3-D query)
+  // finds that the axis line meets the hull, the shadow search must say so.
+  constexpr unsigned kSeed = 55;
+  std::mt19937 rng(kSeed);
+  std::uniform_real_distribution<double> offset(-0.15, 0.15);
+  const CylinderSupport cylinder{0.06, 0.175};
+  int found = 0;
+  int meets = 0;
+  for (int k = 0; k < 60; ++k) {
+    const ConvexPolytope hull = test::ellipsoid_polytope(rng, 20 + 10 * (k % 5), {0.05, 0.08, 0.25});
+    const PolytopeSupport polytope = support_map(hull);
+    Isometry3d X_WC = test::random_pose(rng, 0.0);
+    X_WC.translation() = Vector3d(offset(rng), offset(rng), 2.0 * offset(rng));
+    const detail::MinkowskiDifference md(cylinder, polytope, X_WC, Isometry3d::Identity());
+    DistanceCache line_cache;
+    const DistanceResult line =
+        distance(SegmentSupport{5.0}, X_WC, polytope, Isometry3d::Identity(), DistanceOptions{}, line_cache);
+    int hint = -1;
+    int calls = 0;
+    Vector3d p;
+    const bool ok = detail::nearest_to_axis(polytope, md, hull.vertices()[0], 1e-12, hint, p, calls);
+    if (line.distance <= 1e-9) {
+      ++meets;
+      EXPECT_FALSE(ok && std::hypot(p.x(), p.y()) > 1e-9) << "seed " << kSeed << " case " << k;
+      continue;
+    }
+    ASSERT_TRUE(ok) << "seed " << kSeed << " case " << k;
+    ++found;
+    // Brute force: the shadow's point nearest the axis lies on a projected vertex or edge.
+    const Isometry3d X_CW = X_WC.inverse();
+    auto flat = [&](const Vector3d& v_W) { return Eigen::Vector2d((X_CW * v_W).head<2>()); };
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < hull.vertex_count(); ++i) {
+      const Eigen::Vector2d a = flat(hull.vertices()[i]);
+      nearest = std::min(nearest, a.norm());
+      for (int j : hull.neighbours(i)) {
+        const Eigen::Vector2d e = flat(hull.vertices()[j]) - a;
+        const double t = std::clamp(-a.dot(e) / e.squaredNorm(), 0.0, 1.0);
+        nearest = std::min(nearest, (a + t * e).norm());
+      }
+    }
+    EXPECT_NEAR(std::hypot(p.x(), p.y()), nearest, 1e-9) << "seed " << kSeed << " case " << k;
+    EXPECT_NEAR(line.distance, nearest, 1e-9) << "seed " << kSeed << " case " << k;
+    // The point is a point of the hull (within rounding of every face plane).
+    for (const auto& plane : hull.face_planes()) {
+      EXPECT_LE(plane.normal.dot(X_WC * p) - plane.offset, 1e-12) << "seed " << kSeed << " case " << k;
+    }
+  }
+  EXPECT_GE(found, 20) << "seed " << kSeed;
+  EXPECT_GE(meets, 5) << "seed " << kSeed;
 }
 
 TEST(Distance, WarmStartGivesTheColdAnswer) {
