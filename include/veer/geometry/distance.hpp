@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "veer/geometry/detail/cylinder_step.hpp"
 #include "veer/geometry/detail/face_exit.hpp"
@@ -111,21 +112,31 @@ template <SupportMap A, SupportMap B>
     sol.count = 1;
     sol.lambda[0] = 1.0;
     sol.v = s.w[0];
-    const bool start_inside = detail::point_of_b_inside_a(a, s);
-    walked = detail::walk_first_point(a, b, md, abs_tol, hint_a, hint_b, s, sol, cylinder_memo);
     // A point of B inside A's core proves that the cores overlap before GJK iterates. Where B then
-    // leaves A sideways (or A leaves a small polytope B through a face), the lateral (face) exit
-    // proves the depth at once, and GJK's iterations towards a tetrahedron around the origin (which
-    // only EPA needs) are saved.
-    if (start_inside || detail::point_of_b_inside_a(a, s)) {
+    // leaves A sideways (or A leaves a polytope B through a face), the lateral (face) exit proves the
+    // depth at once, and GJK's iterations towards a tetrahedron around the origin (which only EPA
+    // needs) are saved. Tried on the first point before the walk (which only GJK needs), then on the
+    // walked simplex.
+    auto try_exits = [&](int near_contact) {
       lateral_failed = true;  // unless it returns at once
       detail::PenetrationResult pen;
-      const int near_contact = hint_b;  // the walk's vertex (the lateral exit moves the hint away)
       if (detail::lateral_exit(a, b, md, s.b[0], abs_tol, hint_a, hint_b, pen) ||
           detail::face_exit(a, b, md, abs_tol, near_contact, hint_a, hint_b, pen)) {
         detail::store(s, hint_a, hint_b, cache);
-        return detail::penetrating_result(pen, a.margin(), b.margin(), abs_tol, X_WA, 0);
+        return std::optional(detail::penetrating_result(pen, a.margin(), b.margin(), abs_tol, X_WA, 0));
       }
+      return std::optional<DistanceResult>();
+    };
+    // (The lateral exit moves the hint away from the contact: the face exit starts from a copy, and
+    // the walk from the hint as it was.)
+    if (detail::point_of_b_inside_a(a, s)) {
+      const int start_hint = hint_b;
+      if (auto exited = try_exits(hint_b)) return *exited;
+      hint_b = start_hint;
+    }
+    walked = detail::walk_first_point(a, b, md, abs_tol, hint_a, hint_b, s, sol, cylinder_memo);
+    if (!lateral_failed && detail::point_of_b_inside_a(a, s)) {
+      if (auto exited = try_exits(hint_b)) return *exited;
     }
   }
 
