@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -196,24 +197,56 @@ void ConvexPolytope::build_plane_arrays() {
   }
 }
 
-double ConvexPolytope::plane_clearance(const Eigen::Vector3d& q, double floor) const {
-  const double qx = q.x(), qy = q.y(), qz = q.z();
-  double nearest = std::numeric_limits<double>::infinity();
-  // Blocks without a branch inside (vector code), the early stop checked once per block.
+// The scan is the face exit's whole cost on large hulls. With GCC it runs on pairs of doubles (SSE2;
+// GCC also builds an AVX2 version, picked at load time where the processor has it).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+namespace {
+using Lanes = double __attribute__((vector_size(16)));
+inline Lanes load(const double* p) {
+  Lanes v;
+  std::memcpy(&v, p, sizeof(v));
+  return v;
+}
+}  // namespace
+
+__attribute__((target_clones("avx2", "default"))) double ConvexPolytope::plane_clearance(const Eigen::Vector3d& q,
+                                                                                         double floor) const {
+  static_assert(kClearanceBlock == 8);
+  const Lanes qx = {q.x(), q.x()};
+  const Lanes qy = {q.y(), q.y()};
+  const Lanes qz = {q.z(), q.z()};
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::array<Lanes, 4> low;
+  low.fill(Lanes{kInf, kInf});
+  double nearest = kInf;
   for (std::size_t j = 0; j < plane_offset_.size(); j += kClearanceBlock) {
-    std::array<double, kClearanceBlock> d;
-    for (int k = 0; k < kClearanceBlock; ++k) {
-      const std::size_t i = j + static_cast<std::size_t>(k);
-      d[k] = plane_offset_[i] - (plane_x_[i] * qx + plane_y_[i] * qy + plane_z_[i] * qz);
+    for (std::size_t k = 0; k < 4; ++k) {
+      const std::size_t i = j + 2 * k;
+      const Lanes d =
+          load(&plane_offset_[i]) - (load(&plane_x_[i]) * qx + load(&plane_y_[i]) * qy + load(&plane_z_[i]) * qz);
+      low[k] = d < low[k] ? d : low[k];
     }
-    static_assert(kClearanceBlock == 8);
-    const double m = std::min(std::min(std::min(d[0], d[1]), std::min(d[2], d[3])),
-                              std::min(std::min(d[4], d[5]), std::min(d[6], d[7])));
-    nearest = std::min(nearest, m);
+    // The early stop, folded from the lanes once per four blocks.
+    if ((j / kClearanceBlock) % 4 == 3 || j + kClearanceBlock == plane_offset_.size()) {
+      const Lanes a = low[0] < low[1] ? low[0] : low[1];
+      const Lanes b = low[2] < low[3] ? low[2] : low[3];
+      const Lanes m = a < b ? a : b;
+      nearest = std::min(m[0], m[1]);
+      if (nearest < floor) break;
+    }
+  }
+  return nearest;
+}
+#else
+double ConvexPolytope::plane_clearance(const Eigen::Vector3d& q, double floor) const {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < plane_offset_.size(); ++i) {
+    nearest = std::min(nearest, plane_offset_[i] - (plane_x_[i] * q.x() + plane_y_[i] * q.y() + plane_z_[i] * q.z()));
     if (nearest < floor) break;
   }
   return nearest;
 }
+#endif
 
 ConvexPolytope::Feature ConvexPolytope::nearest_feature(const Eigen::Vector3d& p, int start) const {
   // Descent to a vertex no neighbour of which is nearer: each move is strictly nearer, so it ends;
