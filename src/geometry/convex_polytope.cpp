@@ -4,6 +4,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <string>
 
 #include "triangle_closest_point.hpp"
@@ -176,7 +178,75 @@ void ConvexPolytope::build_triangle_fans() {
     const Eigen::Vector3d unit = length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
     planes_.push_back({unit, unit.dot(vertices_[t[0]])});
   }
+  build_plane_arrays();
 }
+
+void ConvexPolytope::build_plane_arrays() {
+  const std::size_t padded = (planes_.size() + kClearanceBlock - 1) / kClearanceBlock * kClearanceBlock;
+  plane_x_.assign(padded, 0.0);
+  plane_y_.assign(padded, 0.0);
+  plane_z_.assign(padded, 0.0);
+  plane_offset_.assign(padded, std::numeric_limits<double>::infinity());
+  for (std::size_t j = 0; j < planes_.size(); ++j) {
+    const FacePlane& plane = planes_[j];
+    plane_x_[j] = plane.normal.x();
+    plane_y_[j] = plane.normal.y();
+    plane_z_[j] = plane.normal.z();
+    // A degenerate triangle's zero plane says nothing about the boundary: it never binds.
+    plane_offset_[j] = plane.normal.squaredNorm() > 0.0 ? plane.offset : std::numeric_limits<double>::infinity();
+  }
+}
+
+// The scan is the face exit's whole cost on large hulls. With GCC it runs on pairs of doubles (SSE2;
+// GCC also builds an AVX2 version, picked at load time where the processor has it).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+namespace {
+using Lanes = double __attribute__((vector_size(16)));
+inline Lanes load(const double* p) {
+  Lanes v;
+  std::memcpy(&v, p, sizeof(v));
+  return v;
+}
+}  // namespace
+
+__attribute__((target_clones("avx2", "default"))) double ConvexPolytope::plane_clearance(const Eigen::Vector3d& q,
+                                                                                         double floor) const {
+  static_assert(kClearanceBlock == 8);
+  const Lanes qx = {q.x(), q.x()};
+  const Lanes qy = {q.y(), q.y()};
+  const Lanes qz = {q.z(), q.z()};
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::array<Lanes, 4> low;
+  low.fill(Lanes{kInf, kInf});
+  double nearest = kInf;
+  for (std::size_t j = 0; j < plane_offset_.size(); j += kClearanceBlock) {
+    for (std::size_t k = 0; k < 4; ++k) {
+      const std::size_t i = j + 2 * k;
+      const Lanes d =
+          load(&plane_offset_[i]) - (load(&plane_x_[i]) * qx + load(&plane_y_[i]) * qy + load(&plane_z_[i]) * qz);
+      low[k] = d < low[k] ? d : low[k];
+    }
+    // The early stop, folded from the lanes once per four blocks.
+    if ((j / kClearanceBlock) % 4 == 3 || j + kClearanceBlock == plane_offset_.size()) {
+      const Lanes a = low[0] < low[1] ? low[0] : low[1];
+      const Lanes b = low[2] < low[3] ? low[2] : low[3];
+      const Lanes m = a < b ? a : b;
+      nearest = std::min(m[0], m[1]);
+      if (nearest < floor) break;
+    }
+  }
+  return nearest;
+}
+#else
+double ConvexPolytope::plane_clearance(const Eigen::Vector3d& q, double floor) const {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < plane_offset_.size(); ++i) {
+    nearest = std::min(nearest, plane_offset_[i] - (plane_x_[i] * q.x() + plane_y_[i] * q.y() + plane_z_[i] * q.z()));
+    if (nearest < floor) break;
+  }
+  return nearest;
+}
+#endif
 
 ConvexPolytope::Feature ConvexPolytope::nearest_feature(const Eigen::Vector3d& p, int start) const {
   // Descent to a vertex no neighbour of which is nearer: each move is strictly nearer, so it ends;
