@@ -514,64 +514,19 @@ TEST(Distance, CylinderHullPenetrationMatchesDirectionSearch) {
   EXPECT_GE(other, 5);
 }
 
-TEST(Distance, CylinderHullFaceExitMatchesDirectionSearch) {
-  // Hulls of 32 points (within the face exit's size), each with a tilted cylinder whose deepest
-  // point across a random face dips 1-5 mm below the face's centroid: every depth against the
-  // direction search of test::cylinder_polytope_depth, and the queries the face exit answered (one
-  // support call, no EPA) report minus a hull face normal.
-  constexpr unsigned kSeed = 34;
-  std::mt19937 rng(kSeed);
+// Hulls of `points` random points on a forearm ellipsoid, each with a cylinder tilted 20-70 degrees from a random
+// face's normal whose deepest point across that face dips `min_depth` to `min_depth + depth_span` below the face's
+// centroid: every depth against the direction search of test::cylinder_polytope_depth, and the queries the face exit
+// answered (one support call, no EPA) report minus a hull face normal, for at least half of the cases.
+void expect_face_exit_matches_direction_search(unsigned seed, int points, int cases, double min_depth,
+                                               double depth_span) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const Cylinder arm{0.06, 0.35};
   const CylinderSupport cylinder = support_map(arm);
   int by_face = 0;
-  constexpr int kCases = 20;
-  for (int k = 0; k < kCases; ++k) {
-    const ConvexPolytope hull = test::ellipsoid_polytope(rng, 32, {0.05, 0.08, 0.25});
-    const auto& t = hull.triangles()[static_cast<std::size_t>(u(rng) * hull.triangles().size())];
-    const auto v = hull.vertices();
-    const Vector3d n = (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).normalized();
-    const Vector3d centroid = (v[t[0]] + v[t[1]] + v[t[2]]) / 3.0;
-    // Axis 20-70 degrees from the face normal; the centre placed so that the cylinder's support
-    // point along -n lies delta behind the centroid.
-    const Vector3d side = n.unitOrthogonal();
-    const Eigen::AngleAxisd spin(2.0 * std::numbers::pi * u(rng), n);
-    const Vector3d axis = spin * (std::cos(0.35 + 0.87 * u(rng)) * n + std::sin(0.35 + 0.87 * u(rng)) * side);
-    Isometry3d X_WC = Isometry3d::Identity();
-    X_WC.linear() = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), axis.normalized()).toRotationMatrix();
-    int hint = -1;
-    const Vector3d deepest = X_WC.linear() * cylinder.support(X_WC.linear().transpose() * -n, hint);
-    const double delta = 1e-3 + 4e-3 * u(rng);
-    X_WC.translation() = centroid - delta * n - deepest;
-    const DistanceResult r = query(arm, X_WC, hull, Isometry3d::Identity());
-    const std::vector<Vector3d> w = test::world_vertices(hull, Isometry3d::Identity());
-    const double depth = test::cylinder_polytope_depth(arm.radius, 0.5 * arm.length, X_WC, w, hull);
-    EXPECT_EQ(r.status, DistanceStatus::kPenetrating) << "seed " << kSeed << " case " << k;
-    EXPECT_NEAR(-r.distance, depth, 1e-9) << "seed " << kSeed << " case " << k;
-    EXPECT_LE(r.upper_bound - r.lower_bound, 1e-9) << "seed " << kSeed << " case " << k;
-    expect_consistent(r);
-    const Vector3d n_C = X_WC.linear().transpose() * r.normal_W;
-    if (r.penetration_iterations != 1 || std::abs(n_C.z()) < 1e-12) continue;  // EPA or the lateral exit
-    ++by_face;
-    double best = 0.0;
-    for (const auto& plane : hull.face_planes()) best = std::max(best, -plane.normal.dot(r.normal_W));
-    EXPECT_NEAR(best, 1.0, 1e-12) << "seed " << kSeed << " case " << k;
-  }
-  EXPECT_GE(by_face, kCases / 2) << "seed " << kSeed;
-}
-
-TEST(Distance, CylinderHullFaceExitOnLargerHullsMatchesDirectionSearch) {
-  // As above on hulls of 70 points (136 triangles, more than the face exit once scanned: it now
-  // descends over the faces and checks every plane on any hull size), against the same search.
-  constexpr unsigned kSeed = 54;
-  std::mt19937 rng(kSeed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const Cylinder arm{0.06, 0.35};
-  const CylinderSupport cylinder = support_map(arm);
-  int by_face = 0;
-  constexpr int kCases = 4;
-  for (int k = 0; k < kCases; ++k) {
-    const ConvexPolytope hull = test::ellipsoid_polytope(rng, 70, {0.05, 0.08, 0.25});
+  for (int k = 0; k < cases; ++k) {
+    const ConvexPolytope hull = test::ellipsoid_polytope(rng, points, {0.05, 0.08, 0.25});
     const auto& t = hull.triangles()[static_cast<std::size_t>(u(rng) * hull.triangles().size())];
     const auto v = hull.vertices();
     const Vector3d n = (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).normalized();
@@ -583,23 +538,34 @@ TEST(Distance, CylinderHullFaceExitOnLargerHullsMatchesDirectionSearch) {
     X_WC.linear() = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), axis.normalized()).toRotationMatrix();
     int hint = -1;
     const Vector3d deepest = X_WC.linear() * cylinder.support(X_WC.linear().transpose() * -n, hint);
-    const double delta = 5e-4 + 2e-3 * u(rng);
+    const double delta = min_depth + depth_span * u(rng);
     X_WC.translation() = centroid - delta * n - deepest;
     const DistanceResult r = query(arm, X_WC, hull, Isometry3d::Identity());
     const std::vector<Vector3d> w = test::world_vertices(hull, Isometry3d::Identity());
     const double depth = test::cylinder_polytope_depth(arm.radius, 0.5 * arm.length, X_WC, w, hull);
-    EXPECT_EQ(r.status, DistanceStatus::kPenetrating) << "seed " << kSeed << " case " << k;
-    EXPECT_NEAR(-r.distance, depth, 1e-9) << "seed " << kSeed << " case " << k;
-    EXPECT_LE(r.upper_bound - r.lower_bound, 1e-9) << "seed " << kSeed << " case " << k;
+    EXPECT_EQ(r.status, DistanceStatus::kPenetrating) << "seed " << seed << " case " << k;
+    EXPECT_NEAR(-r.distance, depth, 1e-9) << "seed " << seed << " case " << k;
+    EXPECT_LE(r.upper_bound - r.lower_bound, 1e-9) << "seed " << seed << " case " << k;
     expect_consistent(r);
     const Vector3d n_C = X_WC.linear().transpose() * r.normal_W;
     if (r.penetration_iterations != 1 || std::abs(n_C.z()) < 1e-12) continue;  // EPA or the lateral exit
     ++by_face;
     double best = 0.0;
     for (const auto& plane : hull.face_planes()) best = std::max(best, -plane.normal.dot(r.normal_W));
-    EXPECT_NEAR(best, 1.0, 1e-12) << "seed " << kSeed << " case " << k;
+    EXPECT_NEAR(best, 1.0, 1e-12) << "seed " << seed << " case " << k;
   }
-  EXPECT_GE(by_face, kCases / 2) << "seed " << kSeed;
+  EXPECT_GE(by_face, cases / 2) << "seed " << seed;
+}
+
+TEST(Distance, CylinderHullFaceExitMatchesDirectionSearch) {
+  // Hulls of 32 points, 20 cases, 1-5 mm deep.
+  expect_face_exit_matches_direction_search(34, 32, 20, 1e-3, 4e-3);
+}
+
+TEST(Distance, CylinderHullFaceExitOnLargerHullsMatchesDirectionSearch) {
+  // Hulls of 70 points (136 triangles, more than the face exit once scanned: it now descends over the faces and
+  // checks every plane on any hull size), 4 cases, 0.5-2.5 mm deep.
+  expect_face_exit_matches_direction_search(54, 70, 4, 5e-4, 2e-3);
 }
 
 TEST(Distance, LateralExitFindsTheHullPointNearestTheAxisLine) {
