@@ -67,6 +67,12 @@ struct ControllerContext {
   [[nodiscard]] double path_clearance() const {
     return followable_clearance() + (config.ssm ? kCheckHysteresis + kClearanceSlack : 0.0);
   }
+  /// The clearance a path that ends at the goal keeps when the goal has `goal_clearance` (at least
+  /// followable_clearance(), else the goal is blocked) and the path would keep `required`: the arm stops at the
+  /// goal, which needs no room to move on, so no more than the goal has less the slack.
+  [[nodiscard]] double clearance_to_goal(double goal_clearance, double required) const {
+    return std::clamp(goal_clearance - kClearanceSlack, config.stop_distance_m, required);
+  }
   /// The checker's questions against `obstacles` at these clearances (margin, octree and sample cap from the
   /// settings).
   [[nodiscard]] ObstacleQuery query(const perception::ObstacleSet* obstacles, double dynamic_clearance_m,

@@ -56,7 +56,7 @@ void request_global(ControllerContext& c, ControllerMemory& m, const Eigen::Vect
   r.start = c.q;
   r.goal = goal;
   // The goal may have less than the path clearance, though no less than monitoring lets the arm keep (goal_blocked).
-  r.clearance_m = std::min(required, c.query(m.ahead, 0.0, 0.0).dynamic_clearance(goal) - kClearanceSlack);
+  r.clearance_m = c.clearance_to_goal(c.query(m.ahead, 0.0, 0.0).dynamic_clearance(goal), required);
   r.obstacle_margin_m = config.obstacle_margin_m;
   r.static_clearance_m =
       c.static_requirement(std::min(c.checker.static_clearance(r.start), c.checker.static_clearance(r.goal)));

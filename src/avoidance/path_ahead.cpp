@@ -89,9 +89,8 @@ Decision replan(ControllerContext& c, ControllerMemory& m, const ControllerInput
   problem.local_goal = goal.q;
   // The path's goal as the local goal may be closer than the path clearance (it needs no room to move on): the
   // local path keeps what the goal has.
-  problem.clearance_m = goal.status == planning::LocalGoalStatus::kGoal
-                            ? std::clamp(goal.clearance_m - kClearanceSlack, c.config.stop_distance_m, required)
-                            : required;
+  problem.clearance_m =
+      goal.status == planning::LocalGoalStatus::kGoal ? c.clearance_to_goal(goal.clearance_m, required) : required;
   problem.obstacle_margin_m = c.config.obstacle_margin_m;
   problem.static_clearance_m =
       c.static_requirement(std::min(c.checker.static_clearance(q), c.checker.static_clearance(goal.q)));
@@ -142,7 +141,7 @@ Decision check_path_ahead(ControllerContext& c, ControllerMemory& m, const Contr
     // a re-plan to it keeps only what the goal has (replan()), and so may the path that ends there, or the arm
     // would re-plan that path on every step.
     const double goal_clearance = c.query(m.ahead, 0.0, 0.0).dynamic_clearance(path.waypoints().back());
-    const double at_goal = std::clamp(goal_clearance - kClearanceSlack, config.stop_distance_m, required);
+    const double at_goal = c.clearance_to_goal(goal_clearance, required);
     if (goal_clearance >= c.followable_clearance() && at_goal < required) {
       hit = &c.paths.check(path.waypoints(), here, *m.ahead, path_check_options(c, m, at_goal));
     }
