@@ -171,6 +171,10 @@ SeparationLimit separation_limit(ControllerContext& c, const ControllerMemory& m
 struct Forecast {
   double lowest{0.0};  ///< m
   double last{0.0};    ///< m, at the end of the horizon
+  /// Where the arm's own motion first closes in on the moving obstacles inside the safe distance, as a fraction of
+  /// the way to the target (the arm one forecast step earlier against the obstacles where they are then is
+  /// farther); +infinity when it never does.
+  double closes_in_at{std::numeric_limits<double>::infinity()};
 };
 /// The clearance (m) the arm is forecast to keep from the newest frame's obstacles, each moving on with its
 /// tracked velocity, over `horizon_s` from actuation: from its state (c.q, in.qdot) the arm moves straight to

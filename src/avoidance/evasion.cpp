@@ -158,6 +158,16 @@ Evasion evade(ControllerContext& c, ControllerMemory& m, const ControllerInput& 
     if ((candidates[i] - q).cwiseAbs().maxCoeff() < kMinStepRad) continue;
     if (c.checker.static_clearance(candidates[i]) < 0.0) continue;
     Forecast f = forecast_clearance(c, m, in, candidates[i], c.config.evade_speed_scale, horizon);
+    if (!std::isinf(f.closes_in_at)) {
+      // The step would close in on where the obstacles will be by then: it ends before that, by as much as a stop
+      // on the way would overshoot it, or it is no step.
+      const Eigen::VectorXd step = candidates[i] - q;
+      const double keep = f.closes_in_at / (1.0 + stop_overshoot(c, step, c.config.evade_speed_scale));
+      if (!(keep * step.cwiseAbs().maxCoeff() >= kMinStepRad)) continue;
+      candidates[i] = q + keep * step;
+      f = forecast_clearance(c, m, in, candidates[i], c.config.evade_speed_scale, horizon);
+      if (!std::isinf(f.closes_in_at)) continue;
+    }
     if (under_way && i == 0) {  // hysteresis: keep the step under way
       f.lowest += c.evasion.min_gain_m;
       f.last += c.evasion.min_gain_m;

@@ -14,6 +14,8 @@ namespace veer::avoidance::detail {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Metres per forecast step below which a closing in is the queries' noise, not the arm's motion.
+constexpr double kClosingTolerance = 1e-5;
 
 // Where a joint velocity the new motion does not carry on goes: braked at the deceleration limit.
 double braked_displacement(double v0, double deceleration, double t) {
@@ -62,6 +64,7 @@ Forecast forecast_clearance(ControllerContext& c, const ControllerMemory& m, con
   request.cutoff_m = 2.0 * c.config.safe_distance_m;  // beyond it only "clear enough" matters
   Forecast forecast{kInf, kInf};
   const int steps = std::max(1, static_cast<int>(std::ceil(horizon_s / kForecastStep)));
+  Eigen::VectorXd q_before = q;
   for (int k = 0; k <= steps; ++k) {
     const double t = std::min(horizon_s, k * kForecastStep);
     Eigen::VectorXd qk = profile ? profile->state_at(t).q : q;
@@ -79,6 +82,17 @@ Forecast forecast_clearance(ControllerContext& c, const ControllerMemory& m, con
     if (r.status != collision::MonitorStatus::kOk) return kUnknown;
     forecast.lowest = std::min(forecast.lowest, r.distance);
     forecast.last = r.distance;
+    // Inside the safe distance, did the arm's own step close in (the arm where it was against the obstacles where
+    // they are now)? Checked only there: it costs a second query.
+    if (k > 0 && std::isinf(forecast.closes_in_at) && r.distance < c.config.safe_distance_m && qk != q_before) {
+      const double moved = r.distance;
+      const collision::MonitorResult& before =
+          c.forecaster.measure(std::span<const double>(q_before.data(), static_cast<std::size_t>(dof)), request);
+      if (before.status == collision::MonitorStatus::kOk && before.distance > moved + kClosingTolerance) {
+        forecast.closes_in_at = profile && length > 0.0 ? profile->path_state_at(t).s / length : 0.0;
+      }
+    }
+    q_before = qk;
   }
   return forecast;
 }

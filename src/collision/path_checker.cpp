@@ -321,7 +321,8 @@ const PathCheckResult& PathChecker::check(std::span<const Eigen::VectorXd> waypo
       double h = options.fixed_step;
       if (query.adaptive) {
         h = adaptive_step(query, position, length, u);
-        if (!(h >= options.min_step)) {
+        // The last stretch of a segment needs only its own length, not a whole minimum step.
+        if (!(h >= std::min(options.min_step, length - u))) {
           int link = -1;
           double c = kInf;
           for (int k = 0; k < static_cast<int>(clearance_.size()); ++k) {

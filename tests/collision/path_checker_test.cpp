@@ -269,6 +269,37 @@ TEST(PathChecker, PathsOfManyShortSegmentsClearOfTheObstaclesAreFree) {
   EXPECT_GT(clear_paths, 40);  // enough clear paths to mean something (64 of 150 with these seeds)
 }
 
+TEST(PathChecker, SegmentsShorterThanTheMinimumStepAreCheckedNotRefused) {
+  // A step that reaches the end of its segment needs only the rest of that segment, not a whole minimum step: a
+  // path cut into segments shorter than min_step, clear of a box, is free; the box at the hand collides.
+  const Scene scene;
+  const auto ends = sweep();
+  std::vector<VectorXd> path;
+  const int pieces = 120;  // 0.01 rad each, a fifth of the minimum step below
+  for (int i = 0; i <= pieces; ++i) path.push_back(ends[0] + (static_cast<double>(i) / pieces) * (ends[1] - ends[0]));
+  PathCheckOptions o = adaptive_options();
+  o.min_step = 0.05;
+  PathChecker checker(scene.robot.chain, scene.robot.collision);
+  const Vector3d hand = scene.hand_at(path[60]);
+  const double half = 0.04;
+  const double gap = 0.09;  // the box's top 9 cm below the hand's centre: about 4 cm of true clearance
+  const VoxelBox below =
+      test::voxel_box(hand - Vector3d(half, half, gap + 2 * half), hand + Vector3d(half, half, -gap), kResolution);
+  const auto below_set = test::make_obstacles(std::span<const VoxelBox>(&below, 1), kResolution);
+  const geometry::PlacedShape shape = below.shape(kResolution);
+  const test::DenseTruth truth = test::dense_truth(scene.robot.chain, scene.robot.collision, scene.bound, path,
+                                                   std::span<const geometry::PlacedShape>(&shape, 1), 0.0, 2e-3);
+  ASSERT_FALSE(truth.collides);
+  ASSERT_GT(truth.min_clearance, 0.02);
+  const PathCheckResult& free = checker.check(path, {}, below_set, o);
+  EXPECT_EQ(free.status, PathStatus::kFree) << to_string(free.source) << " at segment " << free.collision.segment
+                                            << ", truth clearance " << truth.min_clearance;
+  const VoxelBox at_hand =
+      test::voxel_box(hand - Vector3d(half, half, half), hand + Vector3d(half, half, half), kResolution);
+  const auto at_hand_set = test::make_obstacles(std::span<const VoxelBox>(&at_hand, 1), kResolution);
+  EXPECT_EQ(checker.check(path, {}, at_hand_set, o).status, PathStatus::kCollision);
+}
+
 TEST(PathChecker, StepsGrowInFreeSpaceAndShrinkNearObstacles) {
   const Scene scene;
   const auto path = sweep();
