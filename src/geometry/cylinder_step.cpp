@@ -173,7 +173,7 @@ RimPair cylinder_step_on_rim(double radius, double z, const std::array<Eigen::Ve
   // step dt turns u by atan(dt) (u + dt * tangent, renormalised), which differs from dt by dt^3 / 3
   // and so keeps the step's order of convergence.
   if (!(u.squaredNorm() > 0.0)) u = Eigen::Vector2d::UnitX();
-  u.normalize();
+  u = unit_direction(u);  // a warm start's u is a cached rim point over the radius: no root needed
   if (count == 2) {
     const Eigen::Vector3d e = q[1] - q[0];
     if (e.squaredNorm() > 0.0) return cylinder_step_on_rim_edge(radius, z, q[0], e, u);

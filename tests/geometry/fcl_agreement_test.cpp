@@ -5,6 +5,8 @@
 
 #include <fcl/fcl.h>
 
+#include <random>
+
 #include "support/fcl_convex.hpp"
 #include "support/forearm_scene.hpp"
 
@@ -121,15 +123,56 @@ TEST(ForearmScene, WarmSequenceGivesTheColdAnswer) {
   const auto sequence = test::warm_sequence(s.hull, 150, 11);
   ASSERT_GT(sequence.size(), 200u);
   DistanceCache warm;
+  int one_step = 0;
   for (std::size_t k = 0; k < sequence.size(); ++k) {
     const DistanceResult w =
         distance(support_map(test::kArm), sequence[k], support_map(s.hull), Eigen::Isometry3d::Identity(), {}, warm);
     const DistanceResult c = s.veer_distance(sequence[k]);
     EXPECT_EQ(w.status, c.status) << "seed 11 step " << k;
     EXPECT_NEAR(w.distance, c.distance, 2e-9) << "seed 11 step " << k;
+    // The certificate (closed-form cylinder support, every hull vertex; no GJK) holds the warm answer.
     const test::Certificate cert = test::certify(s.hull, sequence[k], w);
     EXPECT_LE(cert.upper - cert.lower, 1e-8) << "seed 11 step " << k;
+    EXPECT_GE(w.distance, cert.lower - 1e-12) << "seed 11 step " << k;
+    EXPECT_LE(w.distance, cert.upper + 1e-12) << "seed 11 step " << k;
+    one_step += w.iterations == 1 ? 1 : 0;
   }
+  // Most warm queries are proven by their first support call (detail::warm_rim_query).
+  EXPECT_GE(one_step, static_cast<int>(0.8 * static_cast<double>(sequence.size()))) << "seed 11";
+}
+
+TEST(ForearmScene, WarmQueriesThroughContactGiveTheColdAnswer) {
+  // A warm-started cylinder (A) drifting into the hull, through penetration and out again: the
+  // one-step warm query must hand contact and overlap to the general query, and every separated
+  // answer must stay certified.
+  constexpr unsigned kDriftSeed = 12;
+  const FclScene s(32);
+  std::mt19937 rng(kDriftSeed);
+  std::normal_distribution<double> jitter(0.0, 2e-4);
+  Eigen::Isometry3d X = test::pose_at_distance(s.hull, rng, 0.01);
+  const Eigen::Vector3d towards = -X.translation().normalized();
+  DistanceCache warm;
+  int separated = 0;
+  int penetrating = 0;
+  for (int k = 0; k < 240; ++k) {
+    const double speed = k < 120 ? 2.5e-4 : -2.5e-4;  // 30 mm in, then back out
+    X.translation() += speed * towards + Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
+    const DistanceResult w =
+        distance(support_map(test::kArm), X, support_map(s.hull), Eigen::Isometry3d::Identity(), {}, warm);
+    const DistanceResult c = s.veer_distance(X);
+    EXPECT_EQ(w.status, c.status) << "seed " << kDriftSeed << " step " << k;
+    EXPECT_NEAR(w.distance, c.distance, 2e-9) << "seed " << kDriftSeed << " step " << k;
+    if (w.status == DistanceStatus::kSeparated) {
+      ++separated;
+      const test::Certificate cert = test::certify(s.hull, X, w);
+      EXPECT_GE(w.distance, cert.lower - 1e-12) << "seed " << kDriftSeed << " step " << k;
+      EXPECT_LE(w.distance, cert.upper + 1e-12) << "seed " << kDriftSeed << " step " << k;
+    } else if (w.status == DistanceStatus::kPenetrating) {
+      ++penetrating;
+    }
+  }
+  EXPECT_GE(separated, 40) << "seed " << kDriftSeed;
+  EXPECT_GE(penetrating, 40) << "seed " << kDriftSeed;
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "veer/geometry/detail/penetration.hpp"
 #include "veer/geometry/detail/segment_pair.hpp"
 #include "veer/geometry/detail/simplex.hpp"
+#include "veer/geometry/detail/warm_rim_query.hpp"
 #include "veer/geometry/distance_result.hpp"
 #include "veer/geometry/shape.hpp"
 #include "veer/geometry/support_map.hpp"
@@ -91,6 +92,9 @@ template <SupportMap A, SupportMap B>
   bool walked = false;          // a cold start's walk or cylinder step moved the simplex (the hint is on its feature)
   bool lateral_failed = false;  // the lateral and face exits were tried before GJK iterated, and did not apply
   if (warm) {
+    // The common warm query (a cylinder's cached rim point or vertex pair, proven at once) without
+    // the general loop's bookkeeping; the same computation as the steps below.
+    if (auto done = detail::warm_rim_query(a, b, md, X_WA, options, cache)) return *done;
     // Warm start: the stored support pairs are still points of the shapes, so their differences
     // are points of A ⊖ B at the new poses and the reduced simplex is a valid upper bound.
     for (int k = 0; k < cache.count; ++k) s.push(md.rebuild(cache.a[k], cache.b[k]));

@@ -133,7 +133,8 @@ bool cylinder_step(const Rim& rim, const MinkowskiDifference<A, B>& md, GjkSimpl
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
     for (int k = 0; k < sol.count; ++k) p += sol.lambda[k] * cyl[sol.index[k]];
     if (sol.count == 0 || (p.x() == 0.0 && p.y() == 0.0)) p = cyl[0];
-    const RimPair rc = cylinder_step_on_rim(rim.radius, z, q, m, Eigen::Vector2d(p.x(), p.y()));
+    // Over the radius: a rim point's direction is then already unit (the search skips a root).
+    const RimPair rc = cylinder_step_on_rim(rim.radius, z, q, m, Eigen::Vector2d(p.x(), p.y()) * (1.0 / rim.radius));
     p_cyl = rc.p_rim;
     feature = rc.feature;
   } else {

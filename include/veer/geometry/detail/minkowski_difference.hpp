@@ -34,10 +34,12 @@ class MinkowskiDifference {
   /// given to the constructor makes some entry of the products that form it NaN or infinite (never
   /// finite again), so this also checks both poses (an isometry's constant last row is never read).
   [[nodiscard]] bool relative_pose_is_finite() const {
-    // x * 0 is 0 for finite x and NaN otherwise, so one sum decides.
-    double zero = 0.0;
-    for (int k = 0; k < 9; ++k) zero += R_AB_.data()[k] * 0.0;
-    for (int k = 0; k < 3; ++k) zero += p_AB_[k] * 0.0;
+    // x * 0 is 0 for finite x and NaN otherwise, so one sum decides (four partial sums: a short
+    // dependency chain on every query's path).
+    const double* r = R_AB_.data();
+    const double zero = ((r[0] * 0.0 + r[1] * 0.0) + (r[2] * 0.0 + r[3] * 0.0)) +
+                        ((r[4] * 0.0 + r[5] * 0.0) + (r[6] * 0.0 + r[7] * 0.0)) +
+                        ((r[8] * 0.0 + p_AB_[0] * 0.0) + (p_AB_[1] * 0.0 + p_AB_[2] * 0.0));
     return zero == 0.0;
   }
   /// Support point of A ⊖ B in direction `d` (A's frame, need not be unit): the support of A along d
