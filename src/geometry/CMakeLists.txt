@@ -8,6 +8,7 @@ veer_add_layer(geometry
     simplex.cpp
     segment_pair.cpp
     cylinder_step.cpp
+    rim_exit.cpp
     triangle_closest_point.cpp
     distance.cpp
     point_containment.cpp

@@ -8,6 +8,8 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "reference.hpp"
 #include "veer/error.hpp"
@@ -549,10 +551,10 @@ void expect_face_exit_matches_direction_search(unsigned seed, int points, int ca
     expect_consistent(r);
     const Vector3d n_C = X_WC.linear().transpose() * r.normal_W;
     if (r.penetration_iterations != 1 || std::abs(n_C.z()) < 1e-12) continue;  // EPA or the lateral exit
-    ++by_face;
     double best = 0.0;
     for (const auto& plane : hull.face_planes()) best = std::max(best, -plane.normal.dot(r.normal_W));
-    EXPECT_NEAR(best, 1.0, 1e-12) << "seed " << seed << " case " << k;
+    if (best < 1.0 - 1e-12) continue;  // the rim or end exit
+    ++by_face;
   }
   EXPECT_GE(by_face, cases / 2) << "seed " << seed;
 }
@@ -566,6 +568,193 @@ TEST(Distance, CylinderHullFaceExitOnLargerHullsMatchesDirectionSearch) {
   // Hulls of 70 points (136 triangles, more than the face exit once scanned: it now descends over the faces and
   // checks every plane on any hull size), 4 cases, 0.5-2.5 mm deep.
   expect_face_exit_matches_direction_search(54, 70, 4, 5e-4, 2e-3);
+}
+
+// The penetration depth of a cylinder and a segment, min over unit u of h_C(u) + max(-u·v1, -u·v2), by
+// direction search: 4000 directions spread over the sphere, each of the best five refined by shrinking
+// coordinate steps. Every value is the function at some direction: an upper bound of the minimum.
+double segment_depth_by_search(double radius, double half_length, const Vector3d& v1, const Vector3d& v2) {
+  auto value = [&](Vector3d u) {
+    u.normalize();
+    return radius * std::hypot(u.x(), u.y()) + half_length * std::abs(u.z()) + std::max(-u.dot(v1), -u.dot(v2));
+  };
+  constexpr int kDirections = 4000;
+  std::vector<std::pair<double, Vector3d>> samples;
+  for (int i = 0; i < kDirections; ++i) {
+    const double z = 1.0 - (2.0 * i + 1.0) / kDirections;
+    const double phi = i * std::numbers::pi * (3.0 - std::sqrt(5.0));
+    const double rho = std::sqrt(1.0 - z * z);
+    const Vector3d u(rho * std::cos(phi), rho * std::sin(phi), z);
+    samples.emplace_back(value(u), u);
+  }
+  std::partial_sort(samples.begin(), samples.begin() + 5, samples.end(),
+                    [](const auto& x, const auto& y) { return x.first < y.first; });
+  double best = samples[0].first;
+  for (int s = 0; s < 5; ++s) {
+    Vector3d u = samples[s].second;
+    double f = samples[s].first;
+    for (double step = 0.05; step > 1e-12; step *= 0.5) {
+      for (bool moved = true; moved;) {
+        moved = false;
+        for (int axis = 0; axis < 3; ++axis) {
+          for (double sign : {1.0, -1.0}) {
+            const Vector3d trial = (u + sign * step * Vector3d::Unit(axis)).normalized();
+            const double g = value(trial);
+            if (g < f) f = g, u = trial, moved = true;
+          }
+        }
+      }
+    }
+    best = std::min(best, f);
+  }
+  // The great circle across the segment, where the two terms of the maximum meet (a ridge the steps
+  // above cannot follow): a dense sample, then golden-section refinement of the best three.
+  const Vector3d e = (v2 - v1).normalized();
+  const Vector3d c1 = e.unitOrthogonal();
+  const Vector3d c2 = e.cross(c1);
+  auto on_circle = [&](double phi) { return value(std::cos(phi) * c1 + std::sin(phi) * c2); };
+  constexpr int kCircle = 720;
+  const double step = 2.0 * std::numbers::pi / kCircle;
+  std::vector<std::pair<double, double>> ring;
+  for (int k = 0; k < kCircle; ++k) ring.emplace_back(on_circle(k * step), k * step);
+  std::partial_sort(ring.begin(), ring.begin() + 3, ring.end());
+  for (int s = 0; s < 3; ++s) {
+    double lo = ring[s].second - step;
+    double hi = ring[s].second + step;
+    for (int k = 0; k < 80; ++k) {
+      const double m1 = lo + (hi - lo) * 0.381966011250105;
+      const double m2 = hi - (hi - lo) * 0.381966011250105;
+      if (on_circle(m1) < on_circle(m2)) {
+        hi = m2;
+      } else {
+        lo = m1;
+      }
+    }
+    best = std::min({best, ring[s].first, on_circle(0.5 * (lo + hi))});
+  }
+  return best;
+}
+
+TEST(Distance, SegmentDepthIsAProvenLowerBoundMetAtItsDirection) {
+  // Segments from above an end disc to beyond the lateral surface (through a rim) and random chords:
+  // every bound the closed form gives lies below the direction search's minimum (an upper bound of the
+  // true one), and where the segment crosses a rim the bound is met within 1e-9 m at its own direction.
+  constexpr unsigned kSegmentSeed = 61;
+  std::mt19937 rng(kSegmentSeed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double radius = 0.06;
+  const double half_length = 0.175;
+  auto value = [&](const Vector3d& d, const Vector3d& v1, const Vector3d& v2) {
+    return radius * std::hypot(d.x(), d.y()) + half_length * std::abs(d.z()) + std::max(-d.dot(v1), -d.dot(v2));
+  };
+  int tight = 0;
+  int valid = 0;
+  for (int k = 0; k < 60; ++k) {
+    // A point near the top rim, 0-15 mm inside, and a direction through it.
+    const double angle = std::numbers::pi * u(rng);
+    const double inset = 0.0075 * (1.0 + u(rng));
+    const Vector3d rim_point((radius - inset) * std::cos(angle), (radius - inset) * std::sin(angle),
+                             half_length - inset * (1.0 + u(rng)) * 0.5);
+    const Vector3d radial(std::cos(angle), std::sin(angle), 0.0);
+    const Vector3d along = (radial - Vector3d::UnitZ() + 0.8 * Vector3d(u(rng), u(rng), u(rng))).normalized();
+    const bool chord = k % 4 == 3;  // a random chord instead
+    const Vector3d v1 = chord ? Vector3d(0.1 * u(rng), 0.1 * u(rng), 0.3 * u(rng)) : Vector3d(rim_point - 0.1 * along);
+    const Vector3d v2 = chord ? Vector3d(0.1 * u(rng), 0.1 * u(rng), 0.3 * u(rng)) : Vector3d(rim_point + 0.1 * along);
+    const detail::SegmentDepth depth = detail::cylinder_segment_depth(radius, half_length, v1, v2);
+    if (!depth.valid) continue;
+    ++valid;
+    const double search = segment_depth_by_search(radius, half_length, v1, v2);
+    EXPECT_LE(depth.lower, search + 1e-12) << "seed " << kSegmentSeed << " case " << k;
+    EXPECT_NEAR(depth.direction.norm(), 1.0, 1e-12) << "seed " << kSegmentSeed << " case " << k;
+    const double at_direction = value(depth.direction, v1, v2);
+    EXPECT_GE(at_direction, depth.lower - 1e-12) << "seed " << kSegmentSeed << " case " << k;
+    if (at_direction - depth.lower <= 1e-9) {
+      ++tight;
+      EXPECT_NEAR(depth.lower, search, 1e-9) << "seed " << kSegmentSeed << " case " << k;
+    }
+  }
+  EXPECT_GE(valid, 30) << "seed " << kSegmentSeed;
+  EXPECT_GE(tight, 20) << "seed " << kSegmentSeed;
+}
+
+TEST(Distance, CylinderHullRimExitMatchesDirectionSearch) {
+  // Hulls of 32 points on the forearm ellipsoid, each with a cylinder whose top rim dips 1-10 mm across a
+  // random hull edge, the rim's outward corner direction (20-70 degrees up from radial) against the edge's
+  // outward normal: the queries answered by one support call with a normal that is neither across the axis
+  // nor minus a hull face normal (the rim exit) report the depth of test::cylinder_polytope_depth's
+  // direction search within 1e-9 m and a bracket of at most 1e-9 m.
+  constexpr unsigned kRimSeed = 62;
+  std::mt19937 rng(kRimSeed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Cylinder arm{0.06, 0.35};
+  int by_rim = 0;
+  for (int k = 0; k < 30; ++k) {
+    const ConvexPolytope hull = test::ellipsoid_polytope(rng, 32, {0.05, 0.08, 0.25});
+    const auto& t = hull.triangles()[static_cast<std::size_t>(u(rng) * hull.triangles().size())];
+    const auto v = hull.vertices();
+    const Vector3d m = 0.5 * (v[t[0]] + v[t[1]]);
+    // The edge's outward normal: the mean of its two faces' normals.
+    Vector3d n = Vector3d::Zero();
+    for (const auto& plane : hull.face_planes()) {
+      const auto& f = hull.triangles()[&plane - hull.face_planes().data()];
+      const bool has0 = f[0] == t[0] || f[1] == t[0] || f[2] == t[0];
+      const bool has1 = f[0] == t[1] || f[1] == t[1] || f[2] == t[1];
+      if (has0 && has1) n += plane.normal;
+    }
+    n.normalize();
+    const double phi = 2.0 * std::numbers::pi * u(rng);
+    const double alpha = 0.35 + 0.87 * u(rng);
+    const Vector3d corner(std::cos(alpha) * std::cos(phi), std::cos(alpha) * std::sin(phi), std::sin(alpha));
+    const Eigen::Quaterniond onto = Eigen::Quaterniond::FromTwoVectors(corner, -n);
+    const Eigen::AngleAxisd spin(2.0 * std::numbers::pi * u(rng), -n);
+    Isometry3d X_WC = Isometry3d::Identity();
+    X_WC.linear() = (spin * onto).toRotationMatrix();
+    const Vector3d rim_point(arm.radius * std::cos(phi), arm.radius * std::sin(phi), 0.5 * arm.length);
+    const double delta = 1e-3 + 9e-3 * u(rng);
+    X_WC.translation() = m - delta * n - X_WC.linear() * rim_point;
+    const DistanceResult r = query(arm, X_WC, hull, Isometry3d::Identity());
+    if (r.penetration_iterations != 1) continue;
+    const Vector3d n_C = X_WC.linear().transpose() * r.normal_W;
+    if (std::abs(n_C.z()) < 1e-12) continue;  // the lateral exit
+    double face = 0.0;
+    for (const auto& plane : hull.face_planes()) face = std::max(face, -plane.normal.dot(r.normal_W));
+    if (face > 1.0 - 1e-12) continue;  // the face exit
+    ++by_rim;
+    const std::vector<Vector3d> w = test::world_vertices(hull, Isometry3d::Identity());
+    const double depth = test::cylinder_polytope_depth(arm.radius, 0.5 * arm.length, X_WC, w, hull);
+    EXPECT_EQ(r.status, DistanceStatus::kPenetrating) << "seed " << kRimSeed << " case " << k;
+    EXPECT_NEAR(-r.distance, depth, 1e-9) << "seed " << kRimSeed << " case " << k;
+    EXPECT_LE(r.upper_bound - r.lower_bound, 1e-9) << "seed " << kRimSeed << " case " << k;
+    expect_consistent(r);
+  }
+  EXPECT_GE(by_rim, 15) << "seed " << kRimSeed;
+}
+
+TEST(Distance, CylinderHullEndExitMatchesDirectionSearch) {
+  // A hull of 32 points resting its lowest vertex 1-10 mm deep in the top disc of an upright cylinder, at most
+  // 20 mm off the axis: the depth is that vertex's, proven by one support call along the axis (the end exit),
+  // and matches the direction search of test::cylinder_polytope_depth within 1e-9 m.
+  constexpr unsigned kEndSeed = 63;
+  std::mt19937 rng(kEndSeed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Cylinder arm{0.06, 0.35};
+  int by_end = 0;
+  for (int k = 0; k < 10; ++k) {
+    const ConvexPolytope hull = test::ellipsoid_polytope(rng, 32, {0.05, 0.08, 0.25});
+    const Isometry3d X_WH = test::random_pose(rng, 0.0);
+    std::vector<Vector3d> placed = test::world_vertices(hull, X_WH);
+    const Vector3d lowest = *std::min_element(placed.begin(), placed.end(),
+                                              [](const Vector3d& a, const Vector3d& b) { return a.z() < b.z(); });
+    const double delta = 5.5e-3 + 4.5e-3 * u(rng);
+    const Isometry3d X_WC(Eigen::Translation3d(lowest - Vector3d(0.02 * u(rng), 0.02 * u(rng), 0.175 - delta)));
+    const DistanceResult r = query(arm, X_WC, hull, X_WH);
+    const double depth = test::cylinder_polytope_depth(arm.radius, 0.5 * arm.length, X_WC, placed, hull);
+    EXPECT_NEAR(-r.distance, depth, 1e-9) << "seed " << kEndSeed << " case " << k;
+    EXPECT_LE(r.upper_bound - r.lower_bound, 1e-9) << "seed " << kEndSeed << " case " << k;
+    expect_consistent(r);
+    if (r.penetration_iterations == 1 && std::abs(std::abs(r.normal_W.z()) - 1.0) < 1e-12) ++by_end;
+  }
+  EXPECT_GE(by_end, 5) << "seed " << kEndSeed << " " << by_end;
 }
 
 TEST(Distance, LateralExitFindsTheHullPointNearestTheAxisLine) {

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "veer/geometry/detail/cylinder_step.hpp"
+#include "veer/geometry/detail/end_exit.hpp"
 #include "veer/geometry/detail/face_exit.hpp"
 #include "veer/geometry/detail/gjk_simplex.hpp"
 #include "veer/geometry/detail/gjk_start.hpp"
@@ -125,7 +126,8 @@ template <SupportMap A, SupportMap B>
       lateral_failed = true;  // unless it returns at once
       detail::PenetrationResult pen;
       if (detail::lateral_exit(a, b, md, s.b[0], abs_tol, hint_a, hint_b, pen) ||
-          detail::face_exit(a, b, md, abs_tol, near_contact, hint_a, hint_b, pen)) {
+          detail::face_exit(a, b, md, abs_tol, near_contact, hint_a, hint_b, pen) ||
+          detail::end_exit(a, md, s.b[0], abs_tol, hint_a, hint_b, pen)) {
         detail::store(s, hint_a, hint_b, cache);
         return std::optional(detail::penetrating_result(pen, a.margin(), b.margin(), abs_tol, X_WA, 0));
       }
@@ -212,7 +214,8 @@ template <SupportMap A, SupportMap B>
     detail::PenetrationResult pen;
     const int near_contact = hint_b;  // GJK's last vertex (the lateral exit moves the hint away)
     if (lateral_failed || !(detail::lateral_exit(a, b, md, s.b[0], abs_tol, hint_a, hint_b, pen) ||
-                            detail::face_exit(a, b, md, abs_tol, near_contact, hint_a, hint_b, pen))) {
+                            detail::face_exit(a, b, md, abs_tol, near_contact, hint_a, hint_b, pen) ||
+                            detail::end_exit(a, md, s.b[0], abs_tol, hint_a, hint_b, pen))) {
       pen = detail::penetration(md, start, s.n, abs_tol, hint_a, hint_b);
     }
     cache.hint_a = hint_a;

@@ -9,6 +9,7 @@
 
 #include "veer/geometry/detail/minkowski_difference.hpp"
 #include "veer/geometry/detail/penetration.hpp"
+#include "veer/geometry/detail/rim_exit.hpp"
 #include "veer/geometry/support_map.hpp"
 
 namespace veer::geometry::detail {
@@ -76,15 +77,17 @@ template <SupportMap A, SupportMap B>
     const SupportPoint top = md.support(u, hint_a, hint_b);
     const double upper = u.dot(top.w);
     const Eigen::Vector3d q = md.to_b(top.a);
+    // Where the face's bound is not met, A may leave B across one of the face's edges through a rim.
+    auto or_rim_exit = [&] { return rim_exit(a, polytope, md, best, tolerance, hint_a, hint_b, r); };
     // q's distance from B's surface, the planes around the face first (a nearer one rules it out).
     for (int corner : triangles[best]) {
       for (int f : polytope.triangles_around(corner)) {
-        if (!(upper - (planes[f].offset - planes[f].normal.dot(q)) <= tolerance)) return false;
+        if (!(upper - (planes[f].offset - planes[f].normal.dot(q)) <= tolerance)) return or_rim_exit();
       }
     }
     // Every plane: the nearest one's distance (positive: q strictly inside B).
     const double lower = polytope.plane_clearance(q, upper - tolerance);
-    if (!(upper - lower <= tolerance) || !(lower > 0.0)) return false;
+    if (!(upper - lower <= tolerance) || !(lower > 0.0)) return or_rim_exit();
     r.outcome = PenetrationResult::Outcome::kConverged;
     r.depth = lower;
     r.depth_upper = std::max(upper, lower);
