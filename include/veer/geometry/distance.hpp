@@ -95,7 +95,8 @@ template <SupportMap A, SupportMap B>
   if (warm) {
     // The common warm query (a cylinder's cached rim point or vertex pair, proven at once) without
     // the general loop's bookkeeping; the same computation as the steps below.
-    if (auto done = detail::warm_rim_query(a, b, md, X_WA, options, cache)) return *done;
+    DistanceResult done;
+    if (detail::warm_rim_query(a, b, md, X_WA, options, cache, done)) return done;
     // Warm start: the stored support pairs are still points of the shapes, so their differences
     // are points of A ⊖ B at the new poses and the reduced simplex is a valid upper bound.
     for (int k = 0; k < cache.count; ++k) s.push(md.rebuild(cache.a[k], cache.b[k]));

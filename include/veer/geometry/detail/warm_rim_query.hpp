@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <optional>
 
 #include "veer/geometry/detail/cylinder_step.hpp"
 #include "veer/geometry/detail/minkowski_difference.hpp"
@@ -23,21 +22,20 @@ namespace veer::geometry::detail {
 /// several) against 1-3 points of B. The cylinder step's exact pair for those points of B at the new
 /// poses (cylinder_step_on_rim, or the cylinder's closest point to a lone vertex) is GJK's v; one
 /// support call along -v proves it with GJK's duality gap, exactly as the general loop's first
-/// iteration would. Returns the result and updates the cache when that proof holds and the pair is
-/// separated by more than the tolerance; nullopt (cache and hints untouched) otherwise, and the
-/// caller runs the general query.
+/// iteration would. Writes the result to `r` and updates the cache when that proof holds and the
+/// pair is separated by more than the tolerance; false (r, cache and hints untouched) otherwise, and
+/// the caller runs the general query.
 template <SupportMap A, SupportMap B>
-std::optional<DistanceResult> warm_rim_query(const A& a, const B& b, const MinkowskiDifference<A, B>& md,
-                                             const Eigen::Isometry3d& X_WA, const DistanceOptions& options,
-                                             DistanceCache& cache) {
+bool warm_rim_query(const A& a, const B& b, const MinkowskiDifference<A, B>& md, const Eigen::Isometry3d& X_WA,
+                    const DistanceOptions& options, DistanceCache& cache, DistanceResult& r) {
   if constexpr (!HasRim<A>) {
-    return std::nullopt;
+    return false;
   } else {
     const int m = cache.count;
-    if (m < 1 || m > 3) return std::nullopt;
+    if (m < 1 || m > 3) return false;
     const Eigen::Vector3d& a0 = cache.a[0];
     for (int k = 1; k < m; ++k) {
-      if (cache.a[k] != a0) return std::nullopt;
+      if (cache.a[k] != a0) return false;
     }
     const Rim rim = a.rim();
     std::array<Eigen::Vector3d, 4> q;  // the cached points of B, A's frame
@@ -46,13 +44,13 @@ std::optional<DistanceResult> warm_rim_query(const A& a, const B& b, const Minko
     SimplexSolution feature;
     if (m == 1) {
       p_cyl = closest_point_of_cylinder(rim, q[0]);
-      if (p_cyl == q[0]) return std::nullopt;  // inside: the cores overlap
+      if (p_cyl == q[0]) return false;  // inside: the cores overlap
       feature.count = 1;
       feature.lambda[0] = 1.0;
       feature.v = q[0] - p_cyl;
     } else {
-      if (a0.z() != rim.half_length && a0.z() != -rim.half_length) return std::nullopt;
-      if (!(a0.x() != 0.0 || a0.y() != 0.0)) return std::nullopt;
+      if (a0.z() != rim.half_length && a0.z() != -rim.half_length) return false;
+      if (!(a0.x() != 0.0 || a0.y() != 0.0)) return false;
       // From the cached rim point's angle (its direction over the radius is already unit).
       const RimPair rc =
           cylinder_step_on_rim(rim.radius, a0.z(), q, m, Eigen::Vector2d(a0.x(), a0.y()) * (1.0 / rim.radius));
@@ -64,16 +62,16 @@ std::optional<DistanceResult> warm_rim_query(const A& a, const B& b, const Minko
     const double vv = v.squaredNorm();
     const double v_norm = std::sqrt(vv);
     const double abs_tol = options.absolute_tolerance;
-    if (!(v_norm > abs_tol)) return std::nullopt;  // contact: the general query decides
+    if (!(v_norm > abs_tol)) return false;  // contact: the general query decides
     int hint_a = cache.hint_a;
     int hint_b = cache.hint_b;
     const SupportPoint p = md.support_near(-v, hint_a, hint_b);
     // As in distance(): the lower bound along v, and the duality gap along it.
     const double lower = p.w.dot(v) / v_norm;
     const double margin = a.margin() + b.margin();
-    if (lower - margin > options.cutoff) return std::nullopt;
+    if (lower - margin > options.cutoff) return false;
     const double tolerance = std::max(abs_tol, options.relative_tolerance * v_norm);
-    if (!(v_norm - lower <= tolerance)) return std::nullopt;
+    if (!(v_norm - lower <= tolerance)) return false;
 
     const int count = std::min(feature.count, 3);
     std::array<Eigen::Vector3d, 3> b_points;
@@ -86,8 +84,8 @@ std::optional<DistanceResult> warm_rim_query(const A& a, const B& b, const Minko
     cache.hint_a = hint_a;
     cache.hint_b = hint_b;
 
-    DistanceResult r;
     r.iterations = 1;
+    r.penetration_iterations = 0;
     const Eigen::Vector3d normal = v * (-1.0 / v_norm);  // from A towards B
     const Eigen::Vector3d p_B = p_cyl - v;
     r.p_WA = X_WA * (a.margin() == 0.0 ? p_cyl : Eigen::Vector3d(p_cyl + a.margin() * normal));
@@ -101,7 +99,7 @@ std::optional<DistanceResult> warm_rim_query(const A& a, const B& b, const Minko
     } else {
       r.status = r.distance > 0.0 ? DistanceStatus::kSeparated : DistanceStatus::kPenetrating;
     }
-    return r;
+    return true;
   }
 }
 
