@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "veer/geometry/detail/cylinder_step.hpp"
+#include "veer/geometry/detail/end_exit.hpp"
 #include "veer/geometry/detail/face_exit.hpp"
 #include "veer/geometry/detail/gjk_simplex.hpp"
 #include "veer/geometry/detail/gjk_start.hpp"
@@ -17,6 +18,7 @@
 #include "veer/geometry/detail/penetration.hpp"
 #include "veer/geometry/detail/segment_pair.hpp"
 #include "veer/geometry/detail/simplex.hpp"
+#include "veer/geometry/detail/warm_rim_query.hpp"
 #include "veer/geometry/distance_result.hpp"
 #include "veer/geometry/shape.hpp"
 #include "veer/geometry/support_map.hpp"
@@ -91,6 +93,10 @@ template <SupportMap A, SupportMap B>
   bool walked = false;          // a cold start's walk or cylinder step moved the simplex (the hint is on its feature)
   bool lateral_failed = false;  // the lateral and face exits were tried before GJK iterated, and did not apply
   if (warm) {
+    // The common warm query (a cylinder's cached rim point or vertex pair, proven at once) without
+    // the general loop's bookkeeping; the same computation as the steps below.
+    DistanceResult done;
+    if (detail::warm_rim_query(a, b, md, X_WA, options, cache, done)) return done;
     // Warm start: the stored support pairs are still points of the shapes, so their differences
     // are points of A ⊖ B at the new poses and the reduced simplex is a valid upper bound.
     for (int k = 0; k < cache.count; ++k) s.push(md.rebuild(cache.a[k], cache.b[k]));
@@ -121,7 +127,8 @@ template <SupportMap A, SupportMap B>
       lateral_failed = true;  // unless it returns at once
       detail::PenetrationResult pen;
       if (detail::lateral_exit(a, b, md, s.b[0], abs_tol, hint_a, hint_b, pen) ||
-          detail::face_exit(a, b, md, abs_tol, near_contact, hint_a, hint_b, pen)) {
+          detail::face_exit(a, b, md, abs_tol, near_contact, hint_a, hint_b, pen) ||
+          detail::end_exit(a, md, s.b[0], abs_tol, hint_a, hint_b, pen)) {
         detail::store(s, hint_a, hint_b, cache);
         return std::optional(detail::penetrating_result(pen, a.margin(), b.margin(), abs_tol, X_WA, 0));
       }
@@ -208,7 +215,8 @@ template <SupportMap A, SupportMap B>
     detail::PenetrationResult pen;
     const int near_contact = hint_b;  // GJK's last vertex (the lateral exit moves the hint away)
     if (lateral_failed || !(detail::lateral_exit(a, b, md, s.b[0], abs_tol, hint_a, hint_b, pen) ||
-                            detail::face_exit(a, b, md, abs_tol, near_contact, hint_a, hint_b, pen))) {
+                            detail::face_exit(a, b, md, abs_tol, near_contact, hint_a, hint_b, pen) ||
+                            detail::end_exit(a, md, s.b[0], abs_tol, hint_a, hint_b, pen))) {
       pen = detail::penetration(md, start, s.n, abs_tol, hint_a, hint_b);
     }
     cache.hint_a = hint_a;
