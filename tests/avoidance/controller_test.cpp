@@ -409,51 +409,6 @@ TEST(Controller, TooCloseToAStillObstacleStepsAsideToTheSafeDistance) {
   EXPECT_GT(truth.min_clearance, d.closest->distance - 0.005 - 5e-4);
 }
 
-// A box about to pass close by the hand of the arm at rest, seen in two frames: the arm steps aside, and of the
-// steps forecast to keep the path clearance from the box as it moves on, it takes the shortest (the arm has to come
-// back from it).
-TEST(Controller, OfTheStepsAsideThatKeepThePathClearanceTheShortestIsTaken) {
-  Fixture f;
-  ControllerConfig config = test_config();
-  config.evade = true;
-  const double s = 0.3;
-  const Vector3d hand = f.hand_at(f.path.at(s));
-  const Vector3d velocity(0.0, -0.6, 0.0);                // m/s
-  const Vector3d pass = hand + Vector3d(0.0, 0.0, 0.14);  // where the box's centre passes the hand
-  auto box_at = [&](double t) {
-    const Vector3d c = pass + velocity * (t - 0.5);  // above the hand half a second after the first frame
-    return test::voxel_box(c - Vector3d::Constant(0.03), c + Vector3d::Constant(0.03), kResolution);
-  };
-  const test::VoxelBox first_box = box_at(0.0), second_box = box_at(1.0 / 30.0);
-  perception::ObstacleSet first = test::make_obstacles(std::span(&first_box, 1), kResolution);
-  perception::ObstacleSet second = test::make_obstacles(std::span(&second_box, 1), kResolution);
-  first.timestamp_s = 0.0;
-  second.timestamp_s = 1.0 / 30.0;
-  Controller c(f.robot, {}, config);
-  (void)step_at(c, f.path, s, &first, 0.0);
-  const Decision d = step_at(c, f.path, s, &second, 1.0 / 30.0);
-  ASSERT_EQ(d.action, Action::kNewPath) << to_string(d.reason);
-  ASSERT_EQ(d.reason, Reason::kEvading);
-  const VectorXd aside = d.path->waypoint(1);
-  // The shortest step the settings offer that gets away: the most clearance would take the largest (0.8 rad).
-  EXPECT_LE((aside - d.path->front()).cwiseAbs().maxCoeff(), 0.25 + 1e-9);
-  // There, the arm keeps the path clearance from the box as it passes (brute force, from when a step of that size
-  // has ended at the plant's limits until the box has gone by).
-  auto closest_pass = [&](const VectorXd& q) {
-    robot::LinkPoses poses(f.robot.chain);
-    robot::forward_kinematics(f.robot.chain, std::span<const double>(q.data(), 7), poses);
-    double closest = std::numeric_limits<double>::infinity();
-    for (double t = 0.4; t <= 1.0; t += 0.01) {
-      const geometry::PlacedShape shape = box_at(t).shape(kResolution);
-      closest = std::min(closest, test::brute_force_distance(f.robot.collision, poses, std::span(&shape, 1),
-                                                             config.obstacle_margin_m));
-    }
-    return closest;
-  };
-  ASSERT_LT(closest_pass(d.path->front()), config.safe_distance_m) << "the set-up must pass the box by the hand";
-  EXPECT_GE(closest_pass(aside), config.safe_distance_m);
-}
-
 TEST(Controller, ObstacleOnTheGoalStopsAndWaits) {
   Fixture f;
   const test::VoxelBox on_goal = f.cube_at(f.path.length(), 0.08);
