@@ -149,14 +149,10 @@ Evasion evade(ControllerContext& c, ControllerMemory& m, const ControllerInput& 
   const double horizon = kEvasionHorizon;
   const Forecast stop_forecast = forecast_clearance(c, m, in, q, 1.0, horizon);
   struct Ranked {
-    double bucket;  // the lowest clearance, to kMinForecastGain, up to enough
+    double bucket;  // the lowest clearance, to kMinForecastGain
     double last;
-    double step;  // rad, the largest joint motion
     int index;
   };
-  // The lowest clearance a step aside needs no more of (a path may be planned on from where it keeps it): past
-  // it the shorter step wins, since the arm has to come back.
-  const double enough_bucket = std::floor(c.path_clearance() / kMinForecastGain);
   std::vector<Ranked> ranked;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     if ((candidates[i] - q).cwiseAbs().maxCoeff() < kMinStepRad) continue;
@@ -180,14 +176,11 @@ Evasion evade(ControllerContext& c, ControllerMemory& m, const ControllerInput& 
     const bool better =
         f.lowest > stop_forecast.lowest + kMinForecastGain || f.last > stop_forecast.last + kMinForecastGain;
     if (no_worse && better) {
-      ranked.push_back({std::min(enough_bucket, std::floor(f.lowest / kMinForecastGain)), f.last,
-                        (candidates[i] - q).cwiseAbs().maxCoeff(), static_cast<int>(i)});
+      ranked.push_back({std::floor(f.lowest / kMinForecastGain), f.last, static_cast<int>(i)});
     }
   }
-  std::stable_sort(ranked.begin(), ranked.end(), [enough_bucket](const Ranked& a, const Ranked& b) {
-    if (a.bucket != b.bucket) return a.bucket > b.bucket;
-    if (a.bucket >= enough_bucket && a.step != b.step) return a.step < b.step;
-    return a.last > b.last;
+  std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
+    return a.bucket != b.bucket ? a.bucket > b.bucket : a.last > b.last;
   });
   // The motion itself never closes in on where the obstacles are inside the safe distance, and keeps off the
   // static scene; so does a stop called on the way, up to where it ends at worst.
