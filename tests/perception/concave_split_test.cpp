@@ -220,9 +220,8 @@ TEST(ConcaveSplit, ThePipelineSplitsAVShapedCloudAndNotABar) {
   }
 }
 
-// With the default settings (a 0.06 m gap), an L whose hull would overstate it by more than a safe distance (its
-// legs 0.36 m long: the hull's far edge passes 0.14 m from the nearest voxel) is split; a shorter one (0.12 m legs)
-// is not.
+// With the default settings, an L whose hull would overstate it by more than a safe distance (its legs 0.36 m long:
+// the hull's far edge passes 0.14 m from the nearest voxel) is split; a shorter one (0.2 m legs, 0.06 m) is not.
 TEST(ConcaveSplit, TheDefaultGapSplitsAnLWhoseHullWouldAddMoreThanASafeDistance) {
   const PipelineParams params;
   ObstaclePipeline pipeline(params);
@@ -230,7 +229,7 @@ TEST(ConcaveSplit, TheDefaultGapSplitsAnLWhoseHullWouldAddMoreThanASafeDistance)
   ASSERT_EQ(pipeline.process(cloud_of(v_shape(18)), Eigen::Isometry3d::Identity(), {}, 0.0, set), FrameStatus::kOk);
   EXPECT_EQ(set.counts.split_clusters, 1) << "default max_hull_gap_m " << params.max_hull_gap_m;
   ObstacleSet small;
-  ASSERT_EQ(pipeline.process(cloud_of(v_shape(6)), Eigen::Isometry3d::Identity(), {}, 1.0, small), FrameStatus::kOk);
+  ASSERT_EQ(pipeline.process(cloud_of(v_shape(10)), Eigen::Isometry3d::Identity(), {}, 1.0, small), FrameStatus::kOk);
   EXPECT_EQ(small.counts.split_clusters, 0);
 }
 

@@ -21,7 +21,6 @@ TEST(ObstaclePipelineAllocations, StagesBeforeTheHullAllocateNothingAfterWarmUp)
   PipelineParams params;
   params.resolution_m = 0.01;
   params.crop_W = Eigen::AlignedBox3d(Eigen::Vector3d(-0.5, -1.0, -0.05), Eigen::Vector3d(1.5, 1.0, 1.5));
-  params.max_hull_gap_m = std::numeric_limits<double>::infinity();  // one hull per arm: the test counts arms
   ObstaclePipeline pipeline(params);
   pipeline.learn_static(empty, camera, scene.X_WC);
   ObstacleSet out;
@@ -52,7 +51,6 @@ TEST(ObstaclePipelineAllocations, FloatFramesAreReadWithoutACopy) {
   PipelineParams params;
   params.resolution_m = 0.01;
   params.crop_W = Eigen::AlignedBox3d(Eigen::Vector3d(-0.5, -1.0, -0.05), Eigen::Vector3d(1.5, 1.0, 1.5));
-  params.max_hull_gap_m = std::numeric_limits<double>::infinity();  // one hull per arm: the test counts arms
   ObstaclePipeline pipeline(params);
   pipeline.learn_static(empty, camera, scene.X_WC);
   ObstacleSet from_units;
@@ -81,7 +79,6 @@ TEST(ObstaclePipelineAllocations, BlindAndRejectedFramesAllocateNothingAfterWarm
   const DepthImage clear = test::render_depth(camera, scene.X_WC, test::all_shapes(scene), 4);
   PipelineParams params;
   params.crop_W = Eigen::AlignedBox3d(Eigen::Vector3d(-0.5, -1.0, -0.05), Eigen::Vector3d(1.5, 1.0, 1.5));
-  params.max_hull_gap_m = std::numeric_limits<double>::infinity();  // one hull per arm: the test counts arms
   ObstaclePipeline pipeline(params);
   pipeline.learn_static(test::render_depth(camera, scene.X_WC, scene.static_shapes, 2), camera, scene.X_WC);
   ObstacleSet out;

@@ -24,8 +24,6 @@ PipelineParams cell_params(double res) {
   PipelineParams p;
   p.resolution_m = res;
   p.crop_W = Eigen::AlignedBox3d(Eigen::Vector3d(-0.5, -1.0, -0.05), Eigen::Vector3d(1.5, 1.0, 1.5));
-  // One hull per cluster: these tests count clusters (the bent arms are split into convex parts at the default gap).
-  p.max_hull_gap_m = std::numeric_limits<double>::infinity();
   return p;
 }
 

@@ -4,8 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <limits>
-
 #include <vector>
 
 #include "support/synthetic_scene.hpp"
@@ -43,7 +41,6 @@ TEST(VoxelObstacles, GiveThePipelinesObstaclesForThePipelinesClusters) {
   PipelineParams params;
   params.resolution_m = 0.01;
   params.crop_W = Eigen::AlignedBox3d(Eigen::Vector3d(-0.5, -1.0, -0.05), Eigen::Vector3d(1.5, 1.0, 1.5));
-  params.max_hull_gap_m = std::numeric_limits<double>::infinity();  // one hull per arm: the test counts arms
   ObstaclePipeline pipeline(params);
   pipeline.learn_static(test::render_depth(camera, scene.X_WC, scene.static_shapes, 2), camera, scene.X_WC);
   ObstacleSet out;

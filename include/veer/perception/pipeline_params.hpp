@@ -27,7 +27,7 @@ struct PipelineParams {
   /// Metres, > 0 (+infinity: never): a cluster whose hull has a point farther than this from all its voxels is
   /// split into convex parts (ConcaveSplit), so that the hull of a concave object does not cover free space.
   /// Default justified in docs/perception.md.
-  double max_hull_gap_m{0.06};
+  double max_hull_gap_m{0.10};
   int max_hull_parts{16};       ///< parts per split cluster, >= 1 (1: never split)
   int min_hull_part_voxels{8};  ///< a piece of fewer than twice this many voxels is not cut again, >= 1
 
