@@ -45,8 +45,11 @@ def run_seed(veer, scenarios, seed):
         os.mkdir(suite)
         suite_copy(scenarios, seed, suite)
         report = os.path.join(work, "report.json")
-        subprocess.run([veer, "simulate", "--suite", suite, "--report", report], check=True,
+        # A suite with a failing scenario exits 1 but still writes its report: the sweep counts the failure.
+        subprocess.run([veer, "simulate", "--suite", suite, "--report", report], check=False,
                        stdout=subprocess.DEVNULL)
+        if not os.path.exists(report):
+            sys.exit(f"seed_sweep: the suite under seed {seed} wrote no report")
         with open(report) as f:
             return json.load(f)["scenarios"]
     finally:
