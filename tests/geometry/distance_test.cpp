@@ -609,30 +609,7 @@ double segment_depth_by_search(double radius, double half_length, const Vector3d
   }
   // The great circle across the segment, where the two terms of the maximum meet (a ridge the steps
   // above cannot follow): a dense sample, then golden-section refinement of the best three.
-  const Vector3d e = (v2 - v1).normalized();
-  const Vector3d c1 = e.unitOrthogonal();
-  const Vector3d c2 = e.cross(c1);
-  auto on_circle = [&](double phi) { return value(std::cos(phi) * c1 + std::sin(phi) * c2); };
-  constexpr int kCircle = 720;
-  const double step = 2.0 * std::numbers::pi / kCircle;
-  std::vector<std::pair<double, double>> ring;
-  for (int k = 0; k < kCircle; ++k) ring.emplace_back(on_circle(k * step), k * step);
-  std::partial_sort(ring.begin(), ring.begin() + 3, ring.end());
-  for (int s = 0; s < 3; ++s) {
-    double lo = ring[s].second - step;
-    double hi = ring[s].second + step;
-    for (int k = 0; k < 80; ++k) {
-      const double m1 = lo + (hi - lo) * 0.381966011250105;
-      const double m2 = hi - (hi - lo) * 0.381966011250105;
-      if (on_circle(m1) < on_circle(m2)) {
-        hi = m2;
-      } else {
-        lo = m1;
-      }
-    }
-    best = std::min({best, ring[s].first, on_circle(0.5 * (lo + hi))});
-  }
-  return best;
+  return std::min(best, test::great_circle_minimum(value, (v2 - v1).normalized(), 720, 80));
 }
 
 TEST(Distance, SegmentDepthIsAProvenLowerBoundMetAtItsDirection) {

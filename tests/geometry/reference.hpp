@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "veer/geometry/convex_polytope.hpp"
@@ -124,6 +125,36 @@ inline double sat_penetration_depth(const std::vector<Eigen::Vector3d>& a, const
   return depth;
 }
 
+// The minimum of `value` over the great circle perpendicular to unit `e`: `samples` evenly spaced directions, then
+// golden-section refinement of the best three within one spacing of each (`refinements` steps). Every value is
+// `value` at some direction: an upper bound of the circle's minimum.
+template <typename Value>
+double great_circle_minimum(const Value& value, const Eigen::Vector3d& e, int samples, int refinements) {
+  constexpr double kTwoPi = 6.283185307179586;
+  const Eigen::Vector3d c1 = e.unitOrthogonal();
+  const Eigen::Vector3d c2 = e.cross(c1);
+  auto on_circle = [&](double phi) { return value(Eigen::Vector3d(std::cos(phi) * c1 + std::sin(phi) * c2)); };
+  std::vector<std::pair<double, double>> ring;
+  for (int k = 0; k < samples; ++k) ring.emplace_back(on_circle(kTwoPi * k / samples), kTwoPi * k / samples);
+  std::partial_sort(ring.begin(), ring.begin() + 3, ring.end());
+  double best = std::numeric_limits<double>::infinity();
+  for (int s = 0; s < 3; ++s) {
+    double lo = ring[s].second - kTwoPi / samples;
+    double hi = ring[s].second + kTwoPi / samples;
+    for (int k = 0; k < refinements; ++k) {
+      const double m1 = lo + (hi - lo) * 0.381966011250105;
+      const double m2 = hi - (hi - lo) * 0.381966011250105;
+      if (on_circle(m1) < on_circle(m2)) {
+        hi = m2;
+      } else {
+        lo = m1;
+      }
+    }
+    best = std::min({best, ring[s].first, on_circle(0.5 * (lo + hi))});
+  }
+  return best;
+}
+
 // Penetration depth of a cylinder (radius, half_length, along z of X_WC) and a convex polytope (its
 // world vertices) as the smallest separating translation h(u) = h_C(u) + max_j(-v_j·u) over the
 // directions u where it can be least, by the features that touch at the end (no GJK or EPA): minus a
@@ -152,31 +183,11 @@ inline double cylinder_polytope_depth(double radius, double half_length, const E
     best = std::min({best, value(axis), value(-axis)});
   }
   constexpr int kSamples = 360;
-  constexpr double kTwoPi = 6.283185307179586;
   for (int i = 0; i < polytope.vertex_count(); ++i) {
     for (int j : polytope.neighbours(i)) {
       if (j < i) continue;
       const Eigen::Vector3d e = (vertices[j] - vertices[i]).normalized();
-      const Eigen::Vector3d c1 = e.unitOrthogonal();
-      const Eigen::Vector3d c2 = e.cross(c1);
-      auto on_circle = [&](double phi) { return value(std::cos(phi) * c1 + std::sin(phi) * c2); };
-      std::vector<std::pair<double, double>> samples;
-      for (int k = 0; k < kSamples; ++k) samples.emplace_back(on_circle(kTwoPi * k / kSamples), kTwoPi * k / kSamples);
-      std::partial_sort(samples.begin(), samples.begin() + 3, samples.end());
-      for (int s = 0; s < 3; ++s) {
-        double lo = samples[s].second - kTwoPi / kSamples;
-        double hi = samples[s].second + kTwoPi / kSamples;
-        for (int k = 0; k < 70; ++k) {
-          const double m1 = lo + (hi - lo) * 0.381966011250105;
-          const double m2 = hi - (hi - lo) * 0.381966011250105;
-          if (on_circle(m1) < on_circle(m2)) {
-            hi = m2;
-          } else {
-            lo = m1;
-          }
-        }
-        best = std::min({best, samples[s].first, on_circle(0.5 * (lo + hi))});
-      }
+      best = std::min(best, great_circle_minimum(value, e, kSamples, 70));
     }
   }
   return best;
