@@ -12,3 +12,11 @@ def replace_between(path, begin, end, text):
     b = doc.index(end)
     with open(path, "w") as f:
         f.write(doc[:a] + "\n" + text + "\n" + doc[b:])
+
+
+def publish(path, begin, end, text):
+    """Prints `text` when `path` is None, else puts it between the markers of that file (replace_between)."""
+    if path is None:
+        print(text)
+    else:
+        replace_between(path, begin, end, text)
